@@ -1,0 +1,1 @@
+//! The controller as a real-time ROS 2 node.

@@ -1,0 +1,3 @@
+//! The world the controllers are tested in: plant simulator, ocean current, closed-loop runner, logs and metrics.
+
+pub mod plant;

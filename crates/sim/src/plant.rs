@@ -1,0 +1,1 @@
+//! The plant: the high-fidelity vehicle simulator (SPEC §3).

@@ -1,0 +1,37 @@
+//! `eompc`: the command-line tool. Thin: parses arguments, calls the library crates, prints.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Energy-optimal model predictive control for underwater vehicles.
+#[derive(Parser)]
+#[command(name = "eompc", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build a reference trajectory and print its summary (optionally write CSV and figures).
+    Trajectory(cli::trajectory::Args),
+    /// Run the plant in closed loop with a controller (or passive, `--controller idle`).
+    Simulate(cli::simulate::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Trajectory(args) => cli::trajectory::run(args),
+        Command::Simulate(args) => cli::simulate::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("eompc: error: {err}");
+            ExitCode::from(2)
+        }
+    }
+}
