@@ -1,1 +1,23 @@
 //! Vehicle physics of an underwater vehicle (Fossen form), generic over the scalar type.
+//!
+//! The same model code runs in `f64` (plant, values) and in [`Dual`] numbers (exact first and
+//! second derivatives for the optimiser). Equation numbers refer to the paper (SPEC §2).
+#![deny(missing_docs)]
+
+mod dual;
+mod error;
+pub mod kinematics;
+mod model;
+mod params;
+pub mod power;
+mod real;
+pub mod rk4;
+
+pub use dual::Dual;
+pub use error::ParamsError;
+pub use model::{AddedMass, Model, ModelOptions, CONTROLLER_ABS_EPS};
+pub use params::{
+    Dimensions, Hydrodynamics, Hydrostatics, RigidBody, Thrusters, VehicleParams, REXROV2_TOML,
+};
+pub use real::Real;
+pub use rk4::{interval, interval_hessian, interval_jacobian, IntervalJacobian};

@@ -1,0 +1,58 @@
+//! Classic RK4 (Eq. 17) and the shooting interval F(x, u) of the controller: `substeps` RK4
+//! steps of dt/substeps with zero-order-hold thrust, with exact first and second derivatives.
+
+mod hessian;
+mod jacobian;
+
+pub use hessian::interval_hessian;
+pub use jacobian::{interval_jacobian, IntervalJacobian};
+
+use crate::{Model, Real};
+
+/// One classic RK4 step of size `h` for ẋ = f(x) (Eq. 17).
+#[inline(always)]
+pub fn step_with<S: Real, const N: usize>(
+    x: &[S; N],
+    h: f64,
+    mut f: impl FnMut(&[S; N]) -> [S; N],
+) -> [S; N] {
+    let half = h * 0.5;
+    let k1 = f(x);
+    let x2 = core::array::from_fn(|i| x[i] + k1[i] * half);
+    let k2 = f(&x2);
+    let x3 = core::array::from_fn(|i| x[i] + k2[i] * half);
+    let k3 = f(&x3);
+    let x4 = core::array::from_fn(|i| x[i] + k3[i] * h);
+    let k4 = f(&x4);
+    let sixth = h / 6.0;
+    core::array::from_fn(|i| x[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * sixth)
+}
+
+/// One RK4 step of the vehicle model with constant thrust and current.
+pub fn step<S: Real>(
+    model: &Model,
+    x: &[S; 12],
+    thrust: &[S; 6],
+    current_world: &[f64; 3],
+    h: f64,
+) -> [S; 12] {
+    step_with(x, h, |z| model.state_derivative(z, thrust, current_world))
+}
+
+/// F(x, u): `substeps` RK4 steps of dt/substeps (no current, thrust held); 0 substeps count as 1.
+pub fn interval(model: &Model, x: &[f64; 12], u: &[f64; 6], dt: f64, substeps: usize) -> [f64; 12] {
+    let n = substeps.max(1);
+    let h = dt / n as f64;
+    let acc = model.thrust_acceleration(u);
+    let mut xk = *x;
+    for _ in 0..n {
+        xk = step_with(&xk, h, |z| {
+            let mut d = model.unforced_derivative(z, &[0.0; 3], 1.0);
+            for i in 0..6 {
+                d[6 + i] += acc[i];
+            }
+            d
+        });
+    }
+    xk
+}
