@@ -4,6 +4,7 @@
 //! Fixed arrays, no allocation; an operation with an `f64` constant costs N (not 2N) flops.
 #![allow(clippy::suspicious_arithmetic_impl)]
 
+use crate::real::build;
 use crate::Real;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -42,7 +43,7 @@ impl<T: Real, const N: usize> Dual<T, N> {
     fn chain(&self, f: T, df: T) -> Self {
         Dual {
             re: f,
-            eps: core::array::from_fn(|i| self.eps[i] * df),
+            eps: build(|i| self.eps[i] * df),
         }
     }
 }
@@ -53,7 +54,7 @@ impl<T: Real, const N: usize> Add for Dual<T, N> {
     fn add(self, b: Self) -> Self {
         Dual {
             re: self.re + b.re,
-            eps: core::array::from_fn(|i| self.eps[i] + b.eps[i]),
+            eps: build(|i| self.eps[i] + b.eps[i]),
         }
     }
 }
@@ -64,7 +65,7 @@ impl<T: Real, const N: usize> Sub for Dual<T, N> {
     fn sub(self, b: Self) -> Self {
         Dual {
             re: self.re - b.re,
-            eps: core::array::from_fn(|i| self.eps[i] - b.eps[i]),
+            eps: build(|i| self.eps[i] - b.eps[i]),
         }
     }
 }
@@ -75,7 +76,7 @@ impl<T: Real, const N: usize> Mul for Dual<T, N> {
     fn mul(self, b: Self) -> Self {
         Dual {
             re: self.re * b.re,
-            eps: core::array::from_fn(|i| self.re * b.eps[i] + self.eps[i] * b.re),
+            eps: build(|i| self.re * b.eps[i] + self.eps[i] * b.re),
         }
     }
 }
@@ -88,7 +89,7 @@ impl<T: Real, const N: usize> Div for Dual<T, N> {
         let q = self.re * inv;
         Dual {
             re: q,
-            eps: core::array::from_fn(|i| (self.eps[i] - q * b.eps[i]) * inv),
+            eps: build(|i| (self.eps[i] - q * b.eps[i]) * inv),
         }
     }
 }
@@ -99,7 +100,7 @@ impl<T: Real, const N: usize> Neg for Dual<T, N> {
     fn neg(self) -> Self {
         Dual {
             re: -self.re,
-            eps: core::array::from_fn(|i| -self.eps[i]),
+            eps: build(|i| -self.eps[i]),
         }
     }
 }
@@ -132,7 +133,7 @@ impl<T: Real, const N: usize> Mul<f64> for Dual<T, N> {
     fn mul(self, c: f64) -> Self {
         Dual {
             re: self.re * c,
-            eps: core::array::from_fn(|i| self.eps[i] * c),
+            eps: build(|i| self.eps[i] * c),
         }
     }
 }
@@ -143,7 +144,7 @@ impl<T: Real, const N: usize> Div<f64> for Dual<T, N> {
     fn div(self, c: f64) -> Self {
         Dual {
             re: self.re / c,
-            eps: core::array::from_fn(|i| self.eps[i] / c),
+            eps: build(|i| self.eps[i] / c),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! ZYX Euler kinematics η̇ = J(η) ν (Eq. 13): R_bᴵ and T (paper §2).
 
+use crate::real::build;
 use crate::Real;
 
 /// Sines and cosines of the Euler angles, computed once and shared by R, T and g(η).
@@ -75,13 +76,19 @@ impl<S: Real> Attitude<S> {
 /// y = R x for a row-major 3×3 `R`.
 #[inline(always)]
 pub fn rotate<S: Real>(r: &[[S; 3]; 3], x: &[S; 3]) -> [S; 3] {
-    core::array::from_fn(|i| r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2])
+    build(
+        #[inline(always)]
+        |i| r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2],
+    )
 }
 
 /// y = Rᵀ x for a row-major 3×3 `R`.
 #[inline(always)]
 pub fn rotate_back<S: Real>(r: &[[S; 3]; 3], x: &[S; 3]) -> [S; 3] {
-    core::array::from_fn(|i| r[0][i] * x[0] + r[1][i] * x[1] + r[2][i] * x[2])
+    build(
+        #[inline(always)]
+        |i| r[0][i] * x[0] + r[1][i] * x[1] + r[2][i] * x[2],
+    )
 }
 
 /// R_bᴵ(φ, θ, ψ), ZYX Euler angles, row-major: world = R · body.

@@ -4,6 +4,7 @@
 use crate::error::ParamsError;
 use crate::kinematics::{rotate, Attitude};
 use crate::power::PowerModel;
+use crate::real::build;
 use crate::{Real, VehicleParams};
 use nalgebra::Matrix6;
 
@@ -55,15 +56,22 @@ fn to_rows(m: &Matrix6<f64>) -> [[f64; 6]; 6] {
 /// y = A x for a constant 6×6 `A`; zero entries cost nothing.
 #[inline(always)]
 pub(crate) fn mat6_vec<S: Real>(a: &[[f64; 6]; 6], x: &[S; 6]) -> [S; 6] {
-    core::array::from_fn(|r| {
-        let mut acc = S::zero();
-        for c in 0..6 {
-            if a[r][c] != 0.0 {
-                acc += x[c] * a[r][c];
+    build(
+        #[inline(always)]
+        |r| {
+            let mut acc: Option<S> = None;
+            for c in 0..6 {
+                if a[r][c] != 0.0 {
+                    let term = x[c] * a[r][c];
+                    acc = Some(match acc {
+                        Some(sum) => sum + term,
+                        None => term,
+                    });
+                }
             }
-        }
-        acc
-    })
+            acc.unwrap_or_else(S::zero)
+        },
+    )
 }
 
 #[inline(always)]
@@ -75,14 +83,34 @@ fn cross<S: Real>(a: &[S; 3], b: &[S; 3]) -> [S; 3] {
     ]
 }
 
-/// r × f for a constant lever arm r.
+/// a·x − b·y for constants a, b, skipping zero coefficients (lever arms are mostly zero).
 #[inline(always)]
-fn moment<S: Real>(r: &[f64; 3], f: &[S; 3]) -> [S; 3] {
+fn lever<S: Real>(x: S, a: f64, y: S, b: f64) -> Option<S> {
+    match (a != 0.0, b != 0.0) {
+        (true, true) => Some(x * a - y * b),
+        (true, false) => Some(x * a),
+        (false, true) => Some(-(y * b)),
+        (false, false) => None,
+    }
+}
+
+/// r × f for a constant lever arm r; `None` for a component that is exactly zero.
+#[inline(always)]
+fn moment<S: Real>(r: &[f64; 3], f: &[S; 3]) -> [Option<S>; 3] {
     [
-        f[2] * r[1] - f[1] * r[2],
-        f[0] * r[2] - f[2] * r[0],
-        f[1] * r[0] - f[0] * r[1],
+        lever(f[2], r[1], f[1], r[2]),
+        lever(f[0], r[2], f[2], r[0]),
+        lever(f[1], r[0], f[0], r[1]),
     ]
+}
+
+#[inline(always)]
+fn add_moments<S: Real>(a: Option<S>, b: Option<S>) -> S {
+    match (a, b) {
+        (Some(a), Some(b)) => a + b,
+        (Some(m), None) | (None, Some(m)) => m,
+        (None, None) => S::zero(),
+    }
 }
 
 impl Model {
@@ -203,7 +231,10 @@ impl Model {
         let current = *current_world != [0.0; 3];
         let current_body: [S; 3] = if current {
             let c = current_world;
-            core::array::from_fn(|i| rot[0][i] * c[0] + rot[1][i] * c[1] + rot[2][i] * c[2])
+            build(
+                #[inline(always)]
+                |i| rot[0][i] * c[0] + rot[1][i] * c[1] + rot[2][i] * c[2],
+            )
         } else {
             [S::zero(); 3]
         };
@@ -257,7 +288,10 @@ impl Model {
         let v = [nu[0], nu[1], nu[2]];
         let w = [nu[3], nu[4], nu[5]];
         let i = &self.inertia;
-        let iw: [S; 3] = core::array::from_fn(|r| w[0] * i[r][0] + w[1] * i[r][1] + w[2] * i[r][2]);
+        let iw: [S; 3] = build(
+            #[inline(always)]
+            |r| w[0] * i[r][0] + w[1] * i[r][1] + w[2] * i[r][2],
+        );
         let wv = cross(&w, &v);
         let iww = cross(&iw, &w);
         // Eq. 2: C_R ν = [m ω × v; −(I_G ω) × ω]
@@ -282,15 +316,18 @@ impl Model {
     /// D(ν_r)ν_r = (D_l + D_q |ν_r|) ν_r (Eqs. 6–7), |x| smoothed as √(x² + ε) when ε > 0.
     #[inline(always)]
     pub fn damping<S: Real>(&self, nu_r: &[S; 6]) -> [S; 6] {
-        core::array::from_fn(|i| {
-            let x = nu_r[i];
-            let abs = if self.abs_eps > 0.0 {
-                (x * x + self.abs_eps).sqrt()
-            } else {
-                x.abs()
-            };
-            (abs * self.quadratic_damping[i] + self.linear_damping[i]) * x
-        })
+        build(
+            #[inline(always)]
+            |i| {
+                let x = nu_r[i];
+                let abs = if self.abs_eps > 0.0 {
+                    (x * x + self.abs_eps).sqrt()
+                } else {
+                    x.abs()
+                };
+                (abs * self.quadratic_damping[i] + self.linear_damping[i]) * x
+            },
+        )
     }
 
     /// The restoring wrench of Eq. 8 as it acts on the vehicle (SPEC §2 sign):
@@ -307,9 +344,9 @@ impl Model {
             f_g[0] + f_b[0],
             f_g[1] + f_b[1],
             f_g[2] + f_b[2],
-            m_g[0] + m_b[0],
-            m_g[1] + m_b[1],
-            m_g[2] + m_b[2],
+            add_moments(m_g[0], m_b[0]),
+            add_moments(m_g[1], m_b[1]),
+            add_moments(m_g[2], m_b[2]),
         ]
     }
 

@@ -84,3 +84,14 @@ impl Real for f64 {
         f64::recip(self)
     }
 }
+
+/// `[f(0), …, f(N−1)]`, written as a plain loop so that it inlines into vectorised callers
+/// (`core::array::from_fn` does not always).
+#[inline(always)]
+pub(crate) fn build<S: Real, const N: usize>(mut f: impl FnMut(usize) -> S) -> [S; N] {
+    let mut out = [S::zero(); N];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = f(i);
+    }
+    out
+}

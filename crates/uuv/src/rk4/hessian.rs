@@ -8,6 +8,7 @@
 
 use super::jacobian::{seed, stage, D15, DIRS};
 use super::step_with;
+use crate::real::build;
 use crate::{Dual, Model};
 use nalgebra::SMatrix;
 
@@ -72,7 +73,12 @@ pub fn interval_hessian(
     let mut xk = seed(x);
     for start in starts.iter_mut() {
         *start = xk;
-        xk = step_with(&xk, h, |z| stage(model, z, &acc));
+        xk = step_with(
+            &xk,
+            h,
+            #[inline(always)]
+            |z| stage(model, z, &acc),
+        );
     }
 
     // Backward: adjoints of the stage outputs, curvature of each node.
@@ -80,11 +86,20 @@ pub fn interval_hessian(
     let mut adj = *lambda;
     for start in starts.iter().rev() {
         let k1 = stage(model, start, &acc);
-        let x2: [D15; 12] = core::array::from_fn(|i| start[i] + k1[i] * (h * 0.5));
+        let x2: [D15; 12] = build(
+            #[inline(always)]
+            |i| start[i] + k1[i] * (h * 0.5),
+        );
         let k2 = stage(model, &x2, &acc);
-        let x3: [D15; 12] = core::array::from_fn(|i| start[i] + k2[i] * (h * 0.5));
+        let x3: [D15; 12] = build(
+            #[inline(always)]
+            |i| start[i] + k2[i] * (h * 0.5),
+        );
         let k3 = stage(model, &x3, &acc);
-        let x4: [D15; 12] = core::array::from_fn(|i| start[i] + k3[i] * h);
+        let x4: [D15; 12] = build(
+            #[inline(always)]
+            |i| start[i] + k3[i] * h,
+        );
         let nodes = [start, &x2, &x3, &x4];
         // ∂x_{s+1}/∂k_j = b_j h, x_j = x_s + c_j h k_{j−1}
         let b = [h / 6.0, h / 3.0, h / 3.0, h / 6.0];

@@ -56,12 +56,46 @@ pub fn interval_jacobian(
     dt: f64,
     substeps: usize,
 ) -> IntervalJacobian {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has the feature the function is compiled for.
+        return unsafe { jacobian_avx2(model, x, u, dt, substeps) };
+    }
+    jacobian(model, x, u, dt, substeps)
+}
+
+/// The same code compiled for 4-wide vectors: the dual parts are arrays of 15.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn jacobian_avx2(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+) -> IntervalJacobian {
+    jacobian(model, x, u, dt, substeps)
+}
+
+#[inline(always)]
+fn jacobian(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+) -> IntervalJacobian {
     let n = substeps.max(1);
     let h = dt / n as f64;
     let acc = model.thrust_acceleration(u);
     let mut xk = seed(x);
     for _ in 0..n {
-        xk = step_with(&xk, h, |z| stage(model, z, &acc));
+        xk = step_with(
+            &xk,
+            h,
+            #[inline(always)]
+            |z| stage(model, z, &acc),
+        );
     }
     let mut a = SMatrix::<f64, 12, 12>::zeros();
     let mut b = SMatrix::<f64, 12, 6>::zeros();

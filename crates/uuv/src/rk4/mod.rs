@@ -7,6 +7,7 @@ mod jacobian;
 pub use hessian::interval_hessian;
 pub use jacobian::{interval_jacobian, IntervalJacobian};
 
+use crate::real::build;
 use crate::{Model, Real};
 
 /// One classic RK4 step of size `h` for ẋ = f(x) (Eq. 17).
@@ -18,14 +19,26 @@ pub fn step_with<S: Real, const N: usize>(
 ) -> [S; N] {
     let half = h * 0.5;
     let k1 = f(x);
-    let x2 = core::array::from_fn(|i| x[i] + k1[i] * half);
+    let x2 = build(
+        #[inline(always)]
+        |i| x[i] + k1[i] * half,
+    );
     let k2 = f(&x2);
-    let x3 = core::array::from_fn(|i| x[i] + k2[i] * half);
+    let x3 = build(
+        #[inline(always)]
+        |i| x[i] + k2[i] * half,
+    );
     let k3 = f(&x3);
-    let x4 = core::array::from_fn(|i| x[i] + k3[i] * h);
+    let x4 = build(
+        #[inline(always)]
+        |i| x[i] + k3[i] * h,
+    );
     let k4 = f(&x4);
     let sixth = h / 6.0;
-    core::array::from_fn(|i| x[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * sixth)
+    build(
+        #[inline(always)]
+        |i| x[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * sixth,
+    )
 }
 
 /// One RK4 step of the vehicle model with constant thrust and current.
