@@ -19,6 +19,8 @@ enum Command {
     Trajectory(cli::trajectory::Args),
     /// Run the plant in closed loop with a controller (or passive, `--controller idle`).
     Simulate(cli::simulate::Args),
+    /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
+    Solve(cli::solve::Args),
 }
 
 fn main() -> ExitCode {
@@ -26,6 +28,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Trajectory(args) => cli::trajectory::run(args),
         Command::Simulate(args) => cli::simulate::run(args),
+        Command::Solve(args) => cli::solve::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,6 +2,15 @@
 
 pub mod error;
 pub mod simulate;
+pub mod solve;
 pub mod trajectory;
 
 pub use error::CliError;
+
+/// The vehicle parameters: from a TOML file, or the embedded RexROV 2 preset.
+pub fn vehicle_params(path: Option<&std::path::Path>) -> Result<uuv::VehicleParams, CliError> {
+    match path {
+        Some(p) => uuv::VehicleParams::from_toml_file(p).map_err(|e| CliError(e.to_string())),
+        None => uuv::VehicleParams::rexrov2().map_err(|e| CliError(e.to_string())),
+    }
+}

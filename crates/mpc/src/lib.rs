@@ -1,1 +1,14 @@
-//! The MPC controllers of the study (CO-MPC1, EO-MPC1/2/3) built on the `ocp` solver and a `uuv` model.
+//! The MPC controllers of the study (CO-MPC1, EO-MPC1/2/3) built on the `ocp` solver and a
+//! `uuv` controller model.
+#![deny(missing_docs)]
+#![allow(clippy::needless_range_loop)]
+
+pub mod case;
+pub mod formulation;
+pub mod nlp;
+pub mod variant;
+
+pub use case::{solve_case, CaseConfig, CaseResult, SolveCase};
+pub use formulation::{Formulation, FormulationError, RateReference, Terminal};
+pub use nlp::{MpcNlp, NU, NX};
+pub use variant::{UnknownVariant, Variant};

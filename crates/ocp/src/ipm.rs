@@ -63,6 +63,13 @@ const PATH_SCALE_MAX_GRADIENT: f64 = 100.0;
 const INFEASIBLE_STALL_ITERS: usize = 15;
 const INFEASIBLE_MULTIPLIER: f64 = 1e8;
 const MAX_RESTORATIONS: usize = 3;
+const MAX_SOC: usize = 4;
+const EQ_WEIGHT_FACTOR: f64 = 1e2;
+const EQ_WEIGHT_RAISE: f64 = 100.0;
+const MAX_EQ_WEIGHT_RAISES: usize = 3;
+const MAX_REFINEMENT: usize = 4;
+const REFINEMENT_TOL: f64 = 1e-14;
+const KAPPA_SOC: f64 = 0.99;
 
 /// How a restoration phase ended.
 enum RestorationOutcome {
@@ -72,6 +79,57 @@ enum RestorationOutcome {
     Infeasible,
     /// It did not converge.
     Failed,
+}
+
+/// A Newton step: Δz, the new dynamics multipliers π⁺ and the steps of slacks and duals.
+#[derive(Clone, Debug)]
+struct Step {
+    dz: Vec<f64>,
+    pi: Vec<f64>,
+    ds: Vec<f64>,
+    dy: Vec<f64>,
+    dzl: Vec<f64>,
+    dzu: Vec<f64>,
+    dvl: Vec<f64>,
+    dvu: Vec<f64>,
+}
+
+impl Step {
+    fn new(nz: usize, nx: usize, ng: usize) -> Self {
+        Step {
+            dz: vec![0.0; nz],
+            pi: vec![0.0; nx],
+            ds: vec![0.0; ng],
+            dy: vec![0.0; ng],
+            dzl: vec![0.0; nz],
+            dzu: vec![0.0; nz],
+            dvl: vec![0.0; ng],
+            dvu: vec![0.0; ng],
+        }
+    }
+
+    fn copy_from(&mut self, o: &Step) {
+        self.dz.copy_from_slice(&o.dz);
+        self.pi.copy_from_slice(&o.pi);
+        self.ds.copy_from_slice(&o.ds);
+        self.dy.copy_from_slice(&o.dy);
+        self.dzl.copy_from_slice(&o.dzl);
+        self.dzu.copy_from_slice(&o.dzu);
+        self.dvl.copy_from_slice(&o.dvl);
+        self.dvu.copy_from_slice(&o.dvu);
+    }
+}
+
+/// Result of an accepted line search.
+#[derive(Clone, Copy, Debug)]
+struct Accepted {
+    alpha: f64,
+    alpha_du: f64,
+    merit: Merit,
+    /// Whether the filter is augmented (an h-type step).
+    augment: bool,
+    /// Whether a second-order correction was taken.
+    soc: bool,
 }
 
 /// Primal quantities at a point: objective, barrier objective φ and constraint violation θ.
@@ -112,15 +170,20 @@ pub struct Solver {
     // Evaluations at a trial point.
     t_fval: Vec<f64>,
     t_gval: Vec<f64>,
-    // The Newton step.
-    dz: Vec<f64>,
-    pi_new: Vec<f64>,
-    ds: Vec<f64>,
-    dy: Vec<f64>,
-    dzl: Vec<f64>,
-    dzu: Vec<f64>,
-    dvl: Vec<f64>,
-    dvu: Vec<f64>,
+    // The Newton step, a copy of it (while a second-order correction is tried), and the
+    // condensed path rows: weight σ, vector w (y⁺ = σ G Δz + w) and residual (g − s or g − c).
+    step: Step,
+    step_backup: Step,
+    // Iterative refinement: residuals of the Newton system and the correction.
+    ref_stat: Vec<f64>,
+    ref_dyn: Vec<f64>,
+    ref_eq: Vec<f64>,
+    ref_d0: Vec<f64>,
+    corr: Step,
+    corr_eq_y: Vec<f64>,
+    row_sigma: Vec<f64>,
+    row_w: Vec<f64>,
+    path_resid: Vec<f64>,
     // Scratch over z (gradient of the Lagrangian) and over g.
     scratch_z: Vec<f64>,
     scratch_g: Vec<f64>,
@@ -141,6 +204,7 @@ pub struct Solver {
     obj_scale: f64,
     mu: f64,
     delta_w_last: f64,
+    eq_weight: f64,
     last: Option<SolveInfo>,
 }
 
@@ -222,14 +286,17 @@ impl Solver {
             hess_scratch: vec![0.0; max_nz * max_nz],
             t_fval: vec![0.0; nx],
             t_gval: vec![0.0; ng],
-            dz: vec![0.0; nz],
-            pi_new: vec![0.0; nx],
-            ds: vec![0.0; ng],
-            dy: vec![0.0; ng],
-            dzl: vec![0.0; nz],
-            dzu: vec![0.0; nz],
-            dvl: vec![0.0; ng],
-            dvu: vec![0.0; ng],
+            step: Step::new(nz, nx, ng),
+            step_backup: Step::new(nz, nx, ng),
+            ref_stat: vec![0.0; nz],
+            ref_dyn: vec![0.0; nx],
+            ref_eq: vec![0.0; ng],
+            ref_d0: vec![0.0; layout.dims[0].nx],
+            corr: Step::new(nz, nx, ng),
+            corr_eq_y: vec![0.0; ng],
+            row_sigma: vec![0.0; ng],
+            row_w: vec![0.0; ng],
+            path_resid: vec![0.0; ng],
             scratch_z: vec![0.0; nz],
             scratch_g: vec![0.0; ng],
             filter: Vec::with_capacity(cap),
@@ -249,6 +316,7 @@ impl Solver {
             obj_scale: 1.0,
             mu: settings.mu_init,
             delta_w_last: 0.0,
+            eq_weight: 0.0,
             last: None,
             riccati,
             layout,
@@ -419,6 +487,8 @@ impl Solver {
         }
         timing.derivatives += t.elapsed().as_secs_f64();
 
+        self.eq_weight = self.initial_equality_weight();
+        self.delta_w_last = 0.0;
         let merit0 = self.merit_of_current(problem);
         let theta_init = merit0.theta;
         let theta_max = 1e4 * theta_init.max(1.0);
@@ -440,9 +510,16 @@ impl Solver {
             // Barrier update (monotone Fiacco–McCormick, IPOPT's rule).
             if !self.settings.real_time_iteration {
                 let mut changed = false;
-                while errs.e_mu() <= KAPPA_EPS * self.mu && self.mu > self.settings.tol / 10.0 {
-                    let mu_new = (self.settings.tol / 10.0)
-                        .max((KAPPA_MU * self.mu).min(self.mu.powf(THETA_MU)));
+                // The barrier's floor: tol/10 (IPOPT), lower if the unscaled complementarity
+                // test needs it (a strongly scaled-down objective).
+                let mu_floor = (self
+                    .settings
+                    .tol
+                    .min(self.settings.compl_inf_tol * self.obj_scale)
+                    / 10.0)
+                    .max(self.settings.mu_min);
+                while errs.e_mu() <= KAPPA_EPS * self.mu && self.mu > mu_floor {
+                    let mu_new = mu_floor.max((KAPPA_MU * self.mu).min(self.mu.powf(THETA_MU)));
                     self.mu = mu_new.max(self.settings.mu_min);
                     changed = true;
                     errs = self.errors();
@@ -522,6 +599,14 @@ impl Solver {
             let t = Instant::now();
             self.assemble_newton();
             let mut factored = self.riccati.factor(&self.layout, 0.0).is_ok();
+            // With equality rows, a larger weight ρ on them first (Finsler: the Hessian is
+            // positive definite on their null space iff it is for ρ large enough).
+            let mut raises = 0;
+            while !factored && !self.eq_rows.is_empty() && raises < MAX_EQ_WEIGHT_RAISES {
+                raises += 1;
+                self.add_equality_weight(self.eq_weight * (EQ_WEIGHT_RAISE - 1.0));
+                factored = self.riccati.factor(&self.layout, 0.0).is_ok();
+            }
             if !factored {
                 let mut delta = if self.delta_w_last == 0.0 {
                     DELTA_W_INIT
@@ -556,10 +641,11 @@ impl Solver {
                 );
             }
             self.riccati
-                .solve(&self.layout, &mut self.dz, &mut self.pi_new);
+                .solve(&self.layout, &mut self.step.dz, &mut self.step.pi);
             if !self.eq_rows.is_empty() {
                 self.equality_step();
             }
+            self.refine_newton_step();
             timing.factorization += t.elapsed().as_secs_f64();
             self.recover_step();
             let tau = TAU_MIN.max(1.0 - self.mu);
@@ -585,67 +671,37 @@ impl Solver {
                 );
             }
 
-            // Filter line search.
+            // Filter line search (with second-order corrections).
             let t = Instant::now();
-            let dphi = self.barrier_directional_derivative();
             let theta0 = merit.theta;
-            let phi0 = merit.phi;
-            let mut alpha = alpha_pr_max;
-            let alpha_min = {
-                let base = if dphi < 0.0 {
-                    GAMMA_THETA
-                        .min(GAMMA_PHI * theta0 / (-dphi))
-                        .min(DELTA_SWITCH * theta0.powf(S_THETA) / (-dphi).powf(S_PHI))
-                } else {
-                    GAMMA_THETA
-                };
-                GAMMA_ALPHA * base
-            };
-            let mut accepted = None;
-            for _ in 0..MAX_LS_TRIALS {
-                let m = match self.merit_at(problem, alpha) {
-                    Some(m) => m,
-                    None => {
-                        alpha *= 0.5;
-                        if alpha < alpha_min {
-                            break;
-                        }
-                        continue;
-                    }
-                };
-                if m.theta <= theta_max && !self.filter_rejects(m.theta, m.phi) {
-                    let switching = dphi < 0.0
-                        && alpha * (-dphi).powf(S_PHI) > DELTA_SWITCH * theta0.powf(S_THETA);
-                    if switching && theta0 <= theta_min {
-                        if m.phi <= phi0 + ETA_PHI * alpha * dphi {
-                            accepted = Some((m, false));
-                            break;
-                        }
-                    } else if m.theta <= (1.0 - GAMMA_THETA) * theta0
-                        || m.phi <= phi0 - GAMMA_PHI * theta0
-                    {
-                        accepted = Some((m, true));
-                        break;
-                    }
-                }
-                alpha *= 0.5;
-                if alpha < alpha_min {
-                    break;
-                }
-            }
+            let accepted =
+                self.line_search(problem, merit, alpha_pr_max, alpha_du, theta_max, theta_min);
             timing.line_search += t.elapsed().as_secs_f64();
             if self.settings.verbose {
+                let (a, kind) = match accepted {
+                    Some(acc) => (
+                        acc.alpha,
+                        if acc.soc {
+                            "soc"
+                        } else if acc.augment {
+                            "h"
+                        } else {
+                            "f"
+                        },
+                    ),
+                    None => (0.0, "fail"),
+                };
                 eprintln!(
                     "{:4} obj {:+.8e} θ {:.2e} dual {:.2e} prim {:.2e} compl {:.2e} μ {:.1e} δ {:.1e} ‖Δz‖ {:.2e} α {:.2e}/{:.2e} {}",
                     iterations, merit.objective, theta0, errs.dual, errs.primal, errs.compl, self.mu,
-                    if regularizations > 0 { self.delta_w_last } else { 0.0 }, norm_inf(&self.dz), alpha, alpha_du,
-                    match accepted { Some((_, true)) => "h", Some((_, false)) => "f", None => "fail" }
+                    if regularizations > 0 { self.delta_w_last } else { 0.0 }, norm_inf(&self.step.dz), a, alpha_du, kind
                 );
             }
-            let (alpha_taken, new_merit, augment) = match accepted {
-                Some((m, augment)) => {
+            let phi0 = merit.phi;
+            let (alpha_taken, alpha_du, new_merit, augment) = match accepted {
+                Some(acc) => {
                     ls_failures = 0;
-                    (alpha, m, augment)
+                    (acc.alpha, acc.alpha_du, acc.merit, acc.augment)
                 }
                 None if self.restoration.is_some() && restorations < MAX_RESTORATIONS => {
                     restorations += 1;
@@ -696,7 +752,7 @@ impl Solver {
                     self.filter.clear();
                     let a = alpha_pr_max.min(1.0) * 0.5f64.powi(ls_failures as i32);
                     match self.merit_at(problem, a) {
-                        Some(m) => (a, m, false),
+                        Some(m) => (a, alpha_du, m, false),
                         None => {
                             return self.finish_on_limit(
                                 problem,
@@ -736,6 +792,155 @@ impl Solver {
         }
     }
 
+    /// The initial weight ρ of the equality rows in the condensed Hessian, relative to the
+    /// Hessian's diagonal and the rows' gradients.
+    fn initial_equality_weight(&self) -> f64 {
+        if self.eq_rows.is_empty() {
+            return 0.0;
+        }
+        let lay = &self.layout;
+        let mut hmax = 1.0f64;
+        for k in 0..=lay.horizon() {
+            let nz = lay.dims[k].nz();
+            let off = self.riccati.off.hess[k];
+            for i in 0..nz {
+                hmax = hmax.max(self.lhess[off + i * nz + i].abs());
+            }
+        }
+        let mut gmax = 1e-12f64;
+        for (i, &gi) in self.eq_rows.iter().enumerate() {
+            let k = self.eq_stage[i];
+            let (ng, nz) = (lay.dims[k].ng, lay.dims[k].nz());
+            let r = gi - lay.g_off[k];
+            let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
+            for j in 0..nz {
+                gmax = gmax.max(gj[j * ng + r].abs());
+            }
+        }
+        EQ_WEIGHT_FACTOR * hmax / (gmax * gmax)
+    }
+
+    /// Add dρ GᵀG of the equality rows to the condensed Hessians (and dρ Gᵀc to the gradient).
+    fn add_equality_weight(&mut self, d_rho: f64) {
+        self.eq_weight += d_rho;
+        let lay = &self.layout;
+        for (i, &gi) in self.eq_rows.iter().enumerate() {
+            let k = self.eq_stage[i];
+            let (ng, nz) = (lay.dims[k].ng, lay.dims[k].nz());
+            let r = gi - lay.g_off[k];
+            let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
+            let off = self.riccati.off.hess[k];
+            let c = self.path_resid[gi];
+            self.row_sigma[gi] = self.eq_weight;
+            self.row_w[gi] = self.eq_weight * c;
+            for a in 0..nz {
+                let ga = gj[a * ng + r];
+                if ga == 0.0 {
+                    continue;
+                }
+                self.riccati.grad[lay.z_off[k] + a] += d_rho * ga * c;
+                for b in 0..nz {
+                    self.riccati.hess[off + b * nz + a] += d_rho * ga * gj[b * ng + r];
+                }
+            }
+        }
+    }
+
+    /// Residual of the condensed Newton system at the current step into the `ref_*`
+    /// buffers; returns its ∞-norm relative to the right-hand side's.
+    fn newton_residual(&mut self) -> f64 {
+        let lay = &self.layout;
+        self.riccati.residual(
+            lay,
+            &self.step.dz,
+            &self.step.pi,
+            &mut self.ref_stat,
+            &mut self.ref_dyn,
+        );
+        let nx0 = lay.dims[0].nx;
+        self.ref_d0.copy_from_slice(&self.ref_dyn[..nx0]);
+        for (i, &gi) in self.eq_rows.iter().enumerate() {
+            let k = self.eq_stage[i];
+            let (ng, nz) = (lay.dims[k].ng, lay.dims[k].nz());
+            let r = gi - lay.g_off[k];
+            let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
+            let y = self.eq_y[gi];
+            let mut gdz = self.path_resid[gi];
+            for j in 0..nz {
+                let gv = gj[j * ng + r];
+                self.ref_stat[lay.z_off[k] + j] += gv * y;
+                gdz += gv * self.step.dz[lay.z_off[k] + j];
+            }
+            self.ref_eq[gi] = gdz;
+        }
+        let scale = norm_inf(&self.riccati.grad)
+            .max(norm_inf(&self.riccati.resid))
+            .max(norm_inf(&self.riccati.d0))
+            .max(
+                self.eq_rows
+                    .iter()
+                    .fold(0.0f64, |m, &gi| m.max(self.path_resid[gi].abs())),
+            )
+            .max(1e-300);
+        let r = norm_inf(&self.ref_stat)
+            .max(norm_inf(&self.ref_dyn[nx0..]))
+            .max(norm_inf(&self.ref_d0))
+            .max(
+                self.eq_rows
+                    .iter()
+                    .fold(0.0f64, |m, &gi| m.max(self.ref_eq[gi].abs())),
+            );
+        r / scale
+    }
+
+    /// Iterative refinement of the Newton step (as IPOPT does): solve again with the same
+    /// factorisation for the residual and add the correction, while that helps.
+    fn refine_newton_step(&mut self) {
+        let mut res = self.newton_residual();
+        for _ in 0..MAX_REFINEMENT {
+            if res <= REFINEMENT_TOL {
+                return;
+            }
+            self.swap_refinement_buffers();
+            self.riccati
+                .resolve(&self.layout, &mut self.step.dz, &mut self.step.pi);
+            if !self.eq_rows.is_empty() {
+                self.equality_step();
+            }
+            self.swap_refinement_buffers();
+            self.add_correction(1.0);
+            let new_res = self.newton_residual();
+            if new_res > res {
+                // Round-off level: the correction hurt, undo it.
+                self.add_correction(-1.0);
+                return;
+            }
+            if new_res >= 0.5 * res {
+                return;
+            }
+            res = new_res;
+        }
+    }
+
+    /// Exchange the Newton system's right-hand side and solution with the residual and the
+    /// correction (so the same solve code computes the correction).
+    fn swap_refinement_buffers(&mut self) {
+        std::mem::swap(&mut self.riccati.grad, &mut self.ref_stat);
+        std::mem::swap(&mut self.riccati.resid, &mut self.ref_dyn);
+        std::mem::swap(&mut self.riccati.d0, &mut self.ref_d0);
+        std::mem::swap(&mut self.path_resid, &mut self.ref_eq);
+        std::mem::swap(&mut self.step, &mut self.corr);
+        std::mem::swap(&mut self.eq_y, &mut self.corr_eq_y);
+    }
+
+    fn add_correction(&mut self, sign: f64) {
+        axpy(sign, &self.corr.dz, &mut self.step.dz);
+        axpy(sign, &self.corr.pi, &mut self.step.pi);
+        for &gi in &self.eq_rows {
+            self.eq_y[gi] += sign * self.corr_eq_y[gi];
+        }
+    }
+
     /// The exact multipliers of the equality path constraints for the Newton step just
     /// solved without them, and the step corrected with them:
     /// Δz = Δz₀ + Σ yᵢ Rᵢ with Rᵢ the response to the force Gᵢᵀ, and G Δz = c − g, i.e.
@@ -770,7 +975,7 @@ impl Solver {
         };
         for j in 0..m {
             let gi = self.eq_rows[j];
-            self.eq_y[j] = self.gval[gi] - self.glo[gi] + g_dot(self, j, &self.dz);
+            self.eq_y[j] = self.path_resid[gi] + g_dot(self, j, &self.step.dz);
         }
         // Build −G R (symmetrised: the responses are exact up to round-off), regularise by
         // δ_c relative to its diagonal, more if the linearised equalities are degenerate.
@@ -806,8 +1011,181 @@ impl Solver {
             let y = self.scratch_g[i];
             let gi = self.eq_rows[i];
             self.eq_y[gi] = y;
-            axpy(y, &self.resp_z[i * nzt..(i + 1) * nzt], &mut self.dz);
-            axpy(y, &self.resp_pi[i * nxt..(i + 1) * nxt], &mut self.pi_new);
+            axpy(y, &self.resp_z[i * nzt..(i + 1) * nzt], &mut self.step.dz);
+            axpy(y, &self.resp_pi[i * nxt..(i + 1) * nxt], &mut self.step.pi);
+        }
+    }
+
+    /// The filter line search of IPOPT (Wächter & Biegler 2006, Algorithm A) from the current
+    /// point along the current step, with up to four second-order corrections when the full
+    /// step increases the constraint violation. None if no acceptable step was found.
+    fn line_search<P: OcpProblem + ?Sized>(
+        &mut self,
+        problem: &P,
+        merit: Merit,
+        alpha_pr_max: f64,
+        alpha_du: f64,
+        theta_max: f64,
+        theta_min: f64,
+    ) -> Option<Accepted> {
+        let dphi = self.barrier_directional_derivative();
+        let (theta0, phi0) = (merit.theta, merit.phi);
+        let alpha_min = GAMMA_ALPHA
+            * if dphi < 0.0 {
+                GAMMA_THETA
+                    .min(GAMMA_PHI * theta0 / (-dphi))
+                    .min(DELTA_SWITCH * theta0.powf(S_THETA) / (-dphi).powf(S_PHI))
+            } else {
+                GAMMA_THETA
+            };
+        // Acceptance of a trial point reached with step `alpha` of the original direction:
+        // Some(augment filter?) if acceptable.
+        let acceptable = |solver: &Solver, m: &Merit, alpha: f64| -> Option<bool> {
+            if m.theta > theta_max || solver.filter_rejects(m.theta, m.phi) {
+                return None;
+            }
+            let switching =
+                dphi < 0.0 && alpha * (-dphi).powf(S_PHI) > DELTA_SWITCH * theta0.powf(S_THETA);
+            if switching && theta0 <= theta_min {
+                (m.phi <= phi0 + ETA_PHI * alpha * dphi).then_some(false)
+            } else {
+                (m.theta <= (1.0 - GAMMA_THETA) * theta0 || m.phi <= phi0 - GAMMA_PHI * theta0)
+                    .then_some(true)
+            }
+        };
+        let mut alpha = alpha_pr_max;
+        for trial in 0..MAX_LS_TRIALS {
+            if let Some(m) = self.merit_at(problem, alpha) {
+                if let Some(augment) = acceptable(self, &m, alpha) {
+                    return Some(Accepted {
+                        alpha,
+                        alpha_du,
+                        merit: m,
+                        augment,
+                        soc: false,
+                    });
+                }
+                if trial == 0 && self.settings.verbose {
+                    self.debug_theta_parts("full step");
+                }
+                if trial == 0 && m.theta >= theta0 {
+                    if let Some(acc) =
+                        self.second_order_corrections(problem, alpha, m.theta, &acceptable)
+                    {
+                        return Some(acc);
+                    }
+                }
+            }
+            alpha *= 0.5;
+            if alpha < alpha_min {
+                break;
+            }
+        }
+        None
+    }
+
+    /// IPOPT's second-order correction: re-solve the Newton system with the constraint
+    /// residual c_soc = α c(x) + c(x + αd) (accumulated over up to four tries), which bends
+    /// the step towards the curved constraints. On failure the original step is restored.
+    fn second_order_corrections<P: OcpProblem + ?Sized>(
+        &mut self,
+        problem: &P,
+        alpha0: f64,
+        theta_trial: f64,
+        acceptable: &dyn Fn(&Solver, &Merit, f64) -> Option<bool>,
+    ) -> Option<Accepted> {
+        self.step_backup.copy_from(&self.step);
+        let mut alpha = alpha0;
+        // Each correction must shrink the violation of the previous trial point (IPOPT).
+        let mut theta_old = theta_trial;
+        for _ in 0..MAX_SOC {
+            self.accumulate_soc_residuals(alpha);
+            self.riccati
+                .resolve(&self.layout, &mut self.step.dz, &mut self.step.pi);
+            if !self.eq_rows.is_empty() {
+                self.equality_step();
+            }
+            self.refine_newton_step();
+            self.recover_step();
+            let tau = TAU_MIN.max(1.0 - self.mu);
+            let (a_soc, a_du) = self.max_steps(tau);
+            let Some(m) = self.merit_at(problem, a_soc) else {
+                break;
+            };
+            if self.settings.verbose {
+                eprintln!(
+                    "     soc: α {a_soc:.3e} θ {:.3e} (previous trial {theta_old:.3e}) φ {:.6e}",
+                    m.theta, m.phi
+                );
+                self.debug_theta_parts("soc trial");
+            }
+            if let Some(augment) = acceptable(self, &m, alpha0) {
+                return Some(Accepted {
+                    alpha: a_soc,
+                    alpha_du: a_du,
+                    merit: m,
+                    augment,
+                    soc: true,
+                });
+            }
+            if m.theta > KAPPA_SOC * theta_old {
+                break;
+            }
+            theta_old = m.theta;
+            alpha = a_soc;
+        }
+        self.step.copy_from(&self.step_backup);
+        None
+    }
+
+    /// c_soc ← α c_soc + c(trial point), for the dynamics, the initial state and the path
+    /// rows (starting from the current point's residuals held by the Newton system).
+    fn accumulate_soc_residuals(&mut self, alpha: f64) {
+        let lay = &self.layout;
+        let n = lay.horizon();
+        for k in 0..n {
+            let rn = lay.x(k + 1);
+            let zn = lay.zx(k + 1);
+            for ((c, f), x) in self.riccati.resid[rn.clone()]
+                .iter_mut()
+                .zip(&self.t_fval[rn])
+                .zip(&self.trial.z[zn])
+            {
+                *c = alpha * *c + (f - x);
+            }
+        }
+        for ((d0, xh), x) in self
+            .riccati
+            .d0
+            .iter_mut()
+            .zip(&self.x_hat)
+            .zip(&self.trial.z[lay.zx(0)])
+        {
+            *d0 = alpha * *d0 + (xh - x);
+        }
+        for k in 0..=n {
+            let ng = lay.dims[k].ng;
+            if ng == 0 {
+                continue;
+            }
+            let nz = lay.dims[k].nz();
+            let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
+            for (r, gi) in lay.g(k).enumerate() {
+                let trial_resid = if self.row_eq[gi] {
+                    self.t_gval[gi] - self.glo[gi]
+                } else {
+                    self.t_gval[gi] - self.trial.s[gi]
+                };
+                let new = alpha * self.path_resid[gi] + trial_resid;
+                let change = new - self.path_resid[gi];
+                self.path_resid[gi] = new;
+                // w = σ c + w₀, and the gradient carries Gᵀ w.
+                let dw = self.row_sigma[gi] * change;
+                self.row_w[gi] += dw;
+                for j in 0..nz {
+                    self.riccati.grad[lay.z_off[k] + j] += gj[j * ng + r] * dw;
+                }
+            }
         }
     }
 
@@ -1043,6 +1421,9 @@ impl Solver {
                     } else {
                         0.0
                     };
+                } else if start == Start::Cold {
+                    self.cur.vl[i] = if l.is_finite() { 1.0 } else { 0.0 };
+                    self.cur.vu[i] = if h.is_finite() { 1.0 } else { 0.0 };
                 } else {
                     self.cur.vl[i] = if l.is_finite() { mu / (s - l) } else { 0.0 };
                     self.cur.vu[i] = if h.is_finite() { mu / (h - s) } else { 0.0 };
@@ -1064,6 +1445,10 @@ impl Solver {
                 } else {
                     0.0
                 };
+            } else if start == Start::Cold {
+                // IPOPT's bound_mult_init_val.
+                self.cur.zl[i] = if l.is_finite() { 1.0 } else { 0.0 };
+                self.cur.zu[i] = if h.is_finite() { 1.0 } else { 0.0 };
             } else {
                 self.cur.zl[i] = if l.is_finite() { mu / (z - l) } else { 0.0 };
                 self.cur.zu[i] = if h.is_finite() { mu / (h - z) } else { 0.0 };
@@ -1106,33 +1491,92 @@ impl Solver {
         (sum, cnt)
     }
 
-    /// Least-squares estimate of π (IPOPT's initial multipliers): the Riccati recursion with
-    /// identity Hessians and no residuals gives π = argmin ‖∇f − z_L + z_U + Gᵀy + Jᵀπ‖.
+    /// Least-squares estimate of the equality multipliers (IPOPT's initial multipliers):
+    /// π and y minimise ‖∇f − z_L + z_U + Jᵀπ + Gᵀy‖² + ‖y − (v_U − v_L)‖² over the
+    /// inequality rows (their slack stationarity), with the equality rows exact. It is the
+    /// Riccati recursion with identity Hessians plus GᵀG for the inequality rows and no
+    /// residuals; estimates above 10³ are dropped as IPOPT does.
     fn least_squares_multipliers(&mut self) {
+        self.cur.y.iter_mut().for_each(|v| *v = 0.0);
+        self.lagrangian_gradient_without_dynamics();
+        self.riccati.grad.copy_from_slice(&self.scratch_z);
         let lay = &self.layout;
         for k in 0..=lay.horizon() {
-            let nz = lay.dims[k].nz();
-            let h = self.riccati.hess_mut(k);
+            let d = lay.dims[k];
+            let nz = d.nz();
+            let off = self.riccati.off.hess[k];
+            let h = &mut self.riccati.hess[off..off + nz * nz];
             h.iter_mut().for_each(|v| *v = 0.0);
             for i in 0..nz {
                 h[i * nz + i] = 1.0;
             }
-        }
-        self.lagrangian_gradient_without_dynamics();
-        self.riccati.grad.copy_from_slice(&self.scratch_z);
-        self.riccati.resid.iter_mut().for_each(|v| *v = 0.0);
-        self.riccati.d0.iter_mut().for_each(|v| *v = 0.0);
-        if self.riccati.factor(&self.layout, 0.0).is_ok() {
-            self.riccati
-                .solve(&self.layout, &mut self.dz, &mut self.pi_new);
-            if norm_inf(&self.pi_new) <= CONSTR_MULT_INIT_MAX
-                && self.pi_new.iter().all(|v| v.is_finite())
-            {
-                self.cur.pi.copy_from_slice(&self.pi_new);
-                return;
+            if d.ng == 0 {
+                continue;
+            }
+            let ng = d.ng;
+            let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
+            for (r, gi) in lay.g(k).enumerate() {
+                if self.row_eq[gi] {
+                    self.path_resid[gi] = 0.0;
+                    continue;
+                }
+                let rs = self.cur.vu[gi] - self.cur.vl[gi];
+                self.row_w[gi] = rs;
+                for a in 0..nz {
+                    let ga = gj[a * ng + r];
+                    self.riccati.grad[lay.z_off[k] + a] += ga * rs;
+                    for b in 0..nz {
+                        h[b * nz + a] += ga * gj[b * ng + r];
+                    }
+                }
             }
         }
-        self.cur.pi.iter_mut().for_each(|v| *v = 0.0);
+        self.riccati.resid.iter_mut().for_each(|v| *v = 0.0);
+        self.riccati.d0.iter_mut().for_each(|v| *v = 0.0);
+        let mut ok = self.riccati.factor(&self.layout, 0.0).is_ok();
+        if ok {
+            self.riccati
+                .solve(&self.layout, &mut self.step.dz, &mut self.step.pi);
+            if !self.eq_rows.is_empty() {
+                self.equality_step();
+            }
+            // y = G d + r_s on the inequality rows.
+            let lay = &self.layout;
+            for k in 0..=lay.horizon() {
+                let (ng, nz) = (lay.dims[k].ng, lay.dims[k].nz());
+                let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
+                for (r, gi) in lay.g(k).enumerate() {
+                    self.scratch_g[gi] = if self.row_eq[gi] {
+                        self.eq_y[gi]
+                    } else {
+                        self.row_w[gi]
+                            + (0..nz)
+                                .map(|a| gj[a * ng + r] * self.step.dz[lay.z_off[k] + a])
+                                .sum::<f64>()
+                    };
+                }
+            }
+            ok = norm_inf(&self.step.pi).max(norm_inf(&self.scratch_g)) <= CONSTR_MULT_INIT_MAX
+                && self
+                    .step
+                    .pi
+                    .iter()
+                    .chain(&self.scratch_g)
+                    .all(|v| v.is_finite());
+        }
+        if ok {
+            self.cur.pi.copy_from_slice(&self.step.pi);
+            self.cur.y.copy_from_slice(&self.scratch_g);
+        } else {
+            self.cur.pi.iter_mut().for_each(|v| *v = 0.0);
+            for i in 0..self.cur.y.len() {
+                self.cur.y[i] = if self.row_eq[i] {
+                    0.0
+                } else {
+                    self.cur.vu[i] - self.cur.vl[i]
+                };
+            }
+        }
     }
 
     // ----------------------------------------------------------------------------------
@@ -1470,8 +1914,12 @@ impl Solver {
             let rg = lay.g(k);
             for gi in rg.clone() {
                 let (sigma, w) = if self.row_eq[gi] {
-                    // Kept exact: see `equality_step`.
-                    (0.0, 0.0)
+                    // Kept exact by `equality_step`; the weight ρ GᵀG (with ρ Gᵀc in the
+                    // gradient) leaves the exact step unchanged but makes the Riccati's
+                    // Cholesky test the inertia on the equalities' null space too.
+                    let c = self.gval[gi] - self.glo[gi];
+                    self.path_resid[gi] = c;
+                    (self.eq_weight, self.eq_weight * c)
                 } else {
                     let s = self.cur.s[gi];
                     let (l, h) = (self.glo[gi], self.ghi[gi]);
@@ -1485,10 +1933,11 @@ impl Solver {
                         sig += self.cur.vu[gi] / (h - s);
                         w0 += mu / (h - s);
                     }
+                    self.path_resid[gi] = self.gval[gi] - s;
                     (sig, sig * (self.gval[gi] - s) + w0)
                 };
-                self.ds[gi] = sigma; // temporarily: σ_g
-                self.dy[gi] = w; // temporarily: w
+                self.row_sigma[gi] = sigma;
+                self.row_w[gi] = w;
             }
             let gj = &self.gjac[self.riccati.off.gjac[k]..self.riccati.off.gjac[k + 1]];
             let hk = &mut self.riccati.hess[off..off + nz * nz];
@@ -1497,7 +1946,7 @@ impl Solver {
                 for i in j..nz {
                     let mut v = 0.0;
                     for (r, gi) in rg.clone().enumerate() {
-                        v += gj[i * ng + r] * self.ds[gi] * gj[j * ng + r];
+                        v += gj[i * ng + r] * self.row_sigma[gi] * gj[j * ng + r];
                     }
                     hk[j * nz + i] += v;
                     if i != j {
@@ -1506,7 +1955,7 @@ impl Solver {
                 }
             }
             // g += Gᵀ w
-            gemv_t(ng, nz, gj, &self.dy[rg], 1.0, &mut self.riccati.grad[rz]);
+            gemv_t(ng, nz, gj, &self.row_w[rg], 1.0, &mut self.riccati.grad[rz]);
         }
         // Dynamics residuals and the initial-state step.
         for k in 0..n {
@@ -1548,31 +1997,31 @@ impl Solver {
                 ng,
                 nz,
                 gj,
-                &self.dz[lay.z(k)],
+                &self.step.dz[lay.z(k)],
                 0.0,
                 &mut self.scratch_g[rg.clone()],
             );
             for gi in rg {
                 let gdz = self.scratch_g[gi];
                 if self.row_eq[gi] {
-                    self.dy[gi] = self.eq_y[gi] - self.cur.y[gi];
-                    self.ds[gi] = 0.0;
-                    self.dvl[gi] = 0.0;
-                    self.dvu[gi] = 0.0;
+                    self.step.dy[gi] = self.eq_y[gi] - self.cur.y[gi];
+                    self.step.ds[gi] = 0.0;
+                    self.step.dvl[gi] = 0.0;
+                    self.step.dvu[gi] = 0.0;
                 } else {
-                    let sigma = self.ds[gi];
-                    let w = self.dy[gi];
+                    let sigma = self.row_sigma[gi];
+                    let w = self.row_w[gi];
                     let s = self.cur.s[gi];
-                    let ds = gdz + self.gval[gi] - s;
-                    self.ds[gi] = ds;
-                    self.dy[gi] = sigma * gdz + w - self.cur.y[gi];
+                    let ds = gdz + self.path_resid[gi];
+                    self.step.ds[gi] = ds;
+                    self.step.dy[gi] = sigma * gdz + w - self.cur.y[gi];
                     let (l, h) = (self.glo[gi], self.ghi[gi]);
-                    self.dvl[gi] = if l.is_finite() {
+                    self.step.dvl[gi] = if l.is_finite() {
                         mu / (s - l) - self.cur.vl[gi] - self.cur.vl[gi] / (s - l) * ds
                     } else {
                         0.0
                     };
-                    self.dvu[gi] = if h.is_finite() {
+                    self.step.dvu[gi] = if h.is_finite() {
                         mu / (h - s) - self.cur.vu[gi] + self.cur.vu[gi] / (h - s) * ds
                     } else {
                         0.0
@@ -1581,14 +2030,14 @@ impl Solver {
             }
         }
         for i in 0..self.cur.z.len() {
-            let (z, dz) = (self.cur.z[i], self.dz[i]);
-            self.dzl[i] = if self.zlo[i].is_finite() {
+            let (z, dz) = (self.cur.z[i], self.step.dz[i]);
+            self.step.dzl[i] = if self.zlo[i].is_finite() {
                 let dl = z - self.zlo[i];
                 mu / dl - self.cur.zl[i] - self.cur.zl[i] / dl * dz
             } else {
                 0.0
             };
-            self.dzu[i] = if self.zhi[i].is_finite() {
+            self.step.dzu[i] = if self.zhi[i].is_finite() {
                 let du = self.zhi[i] - z;
                 mu / du - self.cur.zu[i] + self.cur.zu[i] / du * dz
             } else {
@@ -1607,26 +2056,26 @@ impl Solver {
             }
         };
         for i in 0..self.cur.z.len() {
-            let (z, dz) = (self.cur.z[i], self.dz[i]);
+            let (z, dz) = (self.cur.z[i], self.step.dz[i]);
             if self.zlo[i].is_finite() {
                 lim(&mut ap, z - self.zlo[i], dz);
-                lim(&mut ad, self.cur.zl[i], self.dzl[i]);
+                lim(&mut ad, self.cur.zl[i], self.step.dzl[i]);
             }
             if self.zhi[i].is_finite() {
                 lim(&mut ap, self.zhi[i] - z, -dz);
-                lim(&mut ad, self.cur.zu[i], self.dzu[i]);
+                lim(&mut ad, self.cur.zu[i], self.step.dzu[i]);
             }
         }
         for i in 0..self.gval.len() {
             if !self.row_eq[i] {
                 let s = self.cur.s[i];
                 if self.glo[i].is_finite() {
-                    lim(&mut ap, s - self.glo[i], self.ds[i]);
-                    lim(&mut ad, self.cur.vl[i], self.dvl[i]);
+                    lim(&mut ap, s - self.glo[i], self.step.ds[i]);
+                    lim(&mut ad, self.cur.vl[i], self.step.dvl[i]);
                 }
                 if self.ghi[i].is_finite() {
-                    lim(&mut ap, self.ghi[i] - s, -self.ds[i]);
-                    lim(&mut ad, self.cur.vu[i], self.dvu[i]);
+                    lim(&mut ap, self.ghi[i] - s, -self.step.ds[i]);
+                    lim(&mut ad, self.cur.vu[i], self.step.dvu[i]);
                 }
             }
         }
@@ -1637,16 +2086,16 @@ impl Solver {
     /// `ad`, then the κ_Σ safeguard on the bound multipliers.
     fn take_step(&mut self, ap: f64, ad: f64) {
         let mu = self.mu;
-        axpy(ap, &self.dz, &mut self.cur.z);
-        for (p, pn) in self.cur.pi.iter_mut().zip(&self.pi_new) {
+        axpy(ap, &self.step.dz, &mut self.cur.z);
+        for (p, pn) in self.cur.pi.iter_mut().zip(&self.step.pi) {
             *p += ap * (pn - *p);
         }
-        axpy(ap, &self.ds, &mut self.cur.s);
-        axpy(ap, &self.dy, &mut self.cur.y);
-        axpy(ad, &self.dzl, &mut self.cur.zl);
-        axpy(ad, &self.dzu, &mut self.cur.zu);
-        axpy(ad, &self.dvl, &mut self.cur.vl);
-        axpy(ad, &self.dvu, &mut self.cur.vu);
+        axpy(ap, &self.step.ds, &mut self.cur.s);
+        axpy(ap, &self.step.dy, &mut self.cur.y);
+        axpy(ad, &self.step.dzl, &mut self.cur.zl);
+        axpy(ad, &self.step.dzu, &mut self.cur.zu);
+        axpy(ad, &self.step.dvl, &mut self.cur.vl);
+        axpy(ad, &self.step.dvu, &mut self.cur.vu);
         let clamp = |v: &mut f64, dist: f64| {
             let lo = mu / (KAPPA_SIGMA * dist);
             let hi = KAPPA_SIGMA * mu / dist;
@@ -1682,7 +2131,7 @@ impl Solver {
         let mu = self.mu;
         let mut d = 0.0;
         for i in 0..self.cur.z.len() {
-            let (z, dz) = (self.cur.z[i], self.dz[i]);
+            let (z, dz) = (self.cur.z[i], self.step.dz[i]);
             d += self.obj_scale * self.grad[i] * dz;
             if self.zlo[i].is_finite() {
                 d -= mu * dz / (z - self.zlo[i]);
@@ -1695,10 +2144,10 @@ impl Solver {
             if !self.row_eq[i] {
                 let s = self.cur.s[i];
                 if self.glo[i].is_finite() {
-                    d -= mu * self.ds[i] / (s - self.glo[i]);
+                    d -= mu * self.step.ds[i] / (s - self.glo[i]);
                 }
                 if self.ghi[i].is_finite() {
-                    d += mu * self.ds[i] / (self.ghi[i] - s);
+                    d += mu * self.step.ds[i] / (self.ghi[i] - s);
                 }
             }
         }
@@ -1746,10 +2195,10 @@ impl Solver {
     /// failed or gave a non-finite value there.
     fn merit_at<P: OcpProblem + ?Sized>(&mut self, problem: &P, alpha: f64) -> Option<Merit> {
         let t = &mut self.trial;
-        for (o, (a, b)) in t.z.iter_mut().zip(self.cur.z.iter().zip(&self.dz)) {
+        for (o, (a, b)) in t.z.iter_mut().zip(self.cur.z.iter().zip(&self.step.dz)) {
             *o = a + alpha * b;
         }
-        for (o, (a, b)) in t.s.iter_mut().zip(self.cur.s.iter().zip(&self.ds)) {
+        for (o, (a, b)) in t.s.iter_mut().zip(self.cur.s.iter().zip(&self.step.ds)) {
             *o = a + alpha * b;
         }
         let lay = &self.layout;
@@ -1791,6 +2240,30 @@ impl Solver {
             phi,
             theta,
         })
+    }
+
+    fn debug_theta_parts(&self, what: &str) {
+        let lay = &self.layout;
+        let (mut dyn_, mut ineq, mut eq) = (0.0, 0.0, 0.0);
+        for k in 0..lay.horizon() {
+            for (a, b) in self.t_fval[lay.x(k + 1)]
+                .iter()
+                .zip(&self.trial.z[lay.zx(k + 1)])
+            {
+                dyn_ += (a - b).abs();
+            }
+        }
+        for i in 0..self.t_gval.len() {
+            if self.row_eq[i] {
+                eq += (self.t_gval[i] - self.glo[i]).abs();
+            } else {
+                ineq += (self.t_gval[i] - self.trial.s[i]).abs();
+            }
+        }
+        eprintln!(
+            "     {what}: θ dynamics {dyn_:.3e} inequality rows {ineq:.3e} equality rows {eq:.3e}"
+        );
+        let _ = what;
     }
 
     fn filter_rejects(&self, theta: f64, phi: f64) -> bool {

@@ -111,6 +111,8 @@ pub struct Riccati {
     /// Scratch vectors.
     scratch_t: Vec<f64>,
     scratch_q: Vec<f64>,
+    /// The regularisation of the last factorisation.
+    delta: f64,
 }
 
 /// Failure of the factorisation: R̃_k not positive definite at this stage.
@@ -141,6 +143,7 @@ impl Riccati {
             scratch_z: vec![0.0; max_nz * max_nz],
             scratch_t: vec![0.0; max_nx.max(max_nz)],
             scratch_q: vec![0.0; max_nz],
+            delta: 0.0,
             off,
         }
     }
@@ -159,6 +162,7 @@ impl Riccati {
     /// and run the vector sweep for the stored right-hand side (`grad`, `resid`).
     pub fn factor(&mut self, layout: &Layout, delta: f64) -> Result<(), NotPositiveDefinite> {
         let n = layout.horizon();
+        self.delta = delta;
         // Terminal stage: P_N = W_N + δI.
         {
             let nx = layout.dims[n].nx;
@@ -265,6 +269,58 @@ impl Riccati {
                 }
             }
         }
+    }
+
+    /// Residual of the system the last factorisation solves, at a candidate solution (Δz, π),
+    /// written into (`r_stat` over z, `r_dyn` over x with the x_0 part at the x_0 slots): the
+    /// stationarity (W + δI) Δz + g + Jᵀπ_{k+1} − π_k, the dynamics J Δz_k + c_k − Δx_{k+1}
+    /// and the initial state d_0 − Δx_0. Extra stationarity terms (equality rows) are the
+    /// caller's.
+    pub fn residual(
+        &self,
+        layout: &Layout,
+        dz: &[f64],
+        pi: &[f64],
+        r_stat: &mut [f64],
+        r_dyn: &mut [f64],
+    ) {
+        let n = layout.horizon();
+        for k in 0..=n {
+            let d = layout.dims[k];
+            let (nx, nz) = (d.nx, d.nz());
+            let rz = layout.z(k);
+            let h = &self.hess[self.off.hess[k]..self.off.hess[k + 1]];
+            let out = &mut r_stat[rz.clone()];
+            out.copy_from_slice(&self.grad[rz.clone()]);
+            gemv_n(nz, nz, h, &dz[rz.clone()], 1.0, out);
+            for (o, v) in out.iter_mut().zip(&dz[rz.clone()]) {
+                *o += self.delta * v;
+            }
+            for i in 0..nx {
+                out[i] -= pi[layout.x_off[k] + i];
+            }
+            if k < n {
+                let nxn = layout.dims[k + 1].nx;
+                let jac = &self.jac[self.off.jac[k]..self.off.jac[k + 1]];
+                gemv_t(nxn, nz, jac, &pi[layout.x(k + 1)], 1.0, out);
+                let rd = &mut r_dyn[layout.x(k + 1)];
+                rd.copy_from_slice(&self.resid[layout.x(k + 1)]);
+                gemv_n(nxn, nz, jac, &dz[rz], 1.0, rd);
+                for (o, v) in rd.iter_mut().zip(&dz[layout.zx(k + 1)]) {
+                    *o -= v;
+                }
+            }
+        }
+        for i in 0..layout.dims[0].nx {
+            r_dyn[i] = self.d0[i] - dz[layout.z_off[0] + i];
+        }
+    }
+
+    /// Solve again with the factorisation of the last [`factor`](Self::factor) for the stored
+    /// right-hand side after it changed (`grad`, `resid`, `d0`).
+    pub fn resolve(&mut self, layout: &Layout, dz: &mut [f64], pi: &mut [f64]) {
+        self.backward_vectors(layout, None, false, layout.horizon());
+        self.forward(layout, false, dz, pi);
     }
 
     /// Solve again with the factorisation of the last [`factor`](Self::factor) for another

@@ -1,0 +1,507 @@
+//! The paper's MPC NLP (Eqs. 18–26, Algorithms 1–4) as a multi-stage OCP for the `ocp` solver.
+//!
+//! Direct multiple shooting with RK4 intervals. Two features of the paper do not fit the
+//! plain stage form and are expressed by augmenting the stage state:
+//! - move blocking (N_c < N_p): for k ≥ N_c the held thrust ū = f_T(N_c − 1) is carried in
+//!   the state, x̃_k = [ζ_k; ū], and those stages have no input;
+//! - the thrust-rate cost Δf_T(k) = f_T(k) − f_T(k − 1) (EO-MPC2/3): for 1 ≤ k < N_c the
+//!   previous thrust is carried, x̃_k = [ζ_k; f_T(k − 1)].
+//!
+//! The carried part is copied by the dynamics, so the solver sees an ordinary OCP whose
+//! stage dimensions differ (12 or 18 states, 6 or 0 inputs).
+
+use ocp::{EvalError, OcpProblem, StageDims};
+use uuv::Model;
+
+use crate::formulation::{Formulation, FormulationError, RateReference, Terminal};
+
+/// Number of vehicle states ζ.
+pub const NX: usize = 12;
+/// Number of thrusters.
+pub const NU: usize = 6;
+
+/// Where stage k finds the thrust it applies and the one before it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Stage {
+    nx: usize,
+    nu: usize,
+    ng: usize,
+    /// Offset of f_T(k) in z_k = (x̃_k, u_k).
+    thrust: usize,
+    /// Offset of f_T(k − 1) in z_k if it is a variable (carried), None if it is a parameter.
+    previous: Option<usize>,
+    /// Whether Δf_T(k) is penalised at this stage.
+    rate_cost: bool,
+}
+
+/// The NLP of one MPC step. Parameters (initial state, reference, previous thrust, bound
+/// relaxation) change between solves; the dimensions do not.
+#[derive(Clone, Debug)]
+pub struct MpcNlp {
+    model: Model,
+    form: Formulation,
+    /// B_T row-major: b_t[row][thruster].
+    b_t: [[f64; NU]; NU],
+    power_cost: bool,
+    stages: Vec<Stage>,
+    s_init: [f64; NX],
+    /// Target state per stage, k = 0..=N_p.
+    targets: Vec<[f64; NX]>,
+    f_prev: [f64; NU],
+    state_relax: f64,
+    thrust_bound: f64,
+}
+
+impl MpcNlp {
+    /// The NLP for a controller model (diagonal added mass, no current) and a formulation.
+    pub fn new(model: Model, form: Formulation) -> Result<Self, FormulationError> {
+        form.validate()?;
+        let bt = model.allocation();
+        let mut b_t = [[0.0; NU]; NU];
+        for (r, row) in b_t.iter_mut().enumerate() {
+            for (c, v) in row.iter_mut().enumerate() {
+                *v = bt[(r, c)];
+            }
+        }
+        let (np, nc) = (form.prediction_horizon, form.control_horizon);
+        let rate_cost = form.variant.has_rate_cost();
+        let power_constraint = form.has_power_constraint();
+        let stages = (0..=np)
+            .map(|k| {
+                let ng = if k < np {
+                    usize::from(power_constraint)
+                } else if form.terminal == Terminal::Hard {
+                    NX
+                } else {
+                    0
+                };
+                if k == np {
+                    Stage {
+                        nx: NX,
+                        nu: 0,
+                        ng,
+                        thrust: 0,
+                        previous: None,
+                        rate_cost: false,
+                    }
+                } else if k < nc {
+                    let carries_prev = k >= 1 && rate_cost;
+                    let nx = if carries_prev { NX + NU } else { NX };
+                    Stage {
+                        nx,
+                        nu: NU,
+                        ng,
+                        thrust: nx,
+                        previous: if carries_prev { Some(NX) } else { None },
+                        rate_cost,
+                    }
+                } else {
+                    Stage {
+                        nx: NX + NU,
+                        nu: 0,
+                        ng,
+                        thrust: NX,
+                        previous: None,
+                        rate_cost: false,
+                    }
+                }
+            })
+            .collect();
+        let thrust_bound = form.thrust_bound;
+        Ok(MpcNlp {
+            power_cost: form.variant.has_power_cost(),
+            stages,
+            s_init: [0.0; NX],
+            targets: vec![[0.0; NX]; np + 1],
+            f_prev: [0.0; NU],
+            state_relax: 1.0,
+            thrust_bound,
+            b_t,
+            model,
+            form,
+        })
+    }
+
+    /// The formulation.
+    pub fn formulation(&self) -> &Formulation {
+        &self.form
+    }
+
+    /// The controller model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Set the measured initial state ζ(0).
+    pub fn set_initial_state(&mut self, s: &[f64; NX]) {
+        self.s_init = *s;
+    }
+
+    /// Use one target for every stage (the paper).
+    pub fn set_constant_target(&mut self, target: &[f64; NX]) {
+        self.targets.iter_mut().for_each(|t| *t = *target);
+    }
+
+    /// Set the target of stage k (0 ≤ k ≤ N_p) for a per-stage reference.
+    pub fn set_stage_target(&mut self, k: usize, target: &[f64; NX]) {
+        self.targets[k] = *target;
+    }
+
+    /// The previously applied thrust (used by Δf_T at k = 0 when the reference is `Previous`).
+    pub fn set_previous_thrust(&mut self, f: &[f64; NU]) {
+        self.f_prev = *f;
+    }
+
+    /// Relax the bounds (Algorithm 5): positions by `state_factor`, thrust to `thrust_bound`.
+    pub fn set_relaxation(&mut self, state_factor: f64, thrust_bound: f64) {
+        self.state_relax = state_factor;
+        self.thrust_bound = thrust_bound;
+    }
+
+    /// The thrust bound in use.
+    pub fn thrust_bound(&self) -> f64 {
+        self.thrust_bound
+    }
+
+    /// Offset of f_T(k) in z_k: where the solver's stage k stores the thrust it applies.
+    pub fn thrust_offset(&self, k: usize) -> usize {
+        self.stages[k].thrust
+    }
+
+    /// System-level power p(f_T, ν) = f_Tᵀ B_Tᵀ ν (Eq. 20).
+    pub fn system_power(&self, f: &[f64], nu: &[f64]) -> f64 {
+        let mut p = 0.0;
+        for (row, nu_r) in self.b_t.iter().zip(nu) {
+            for (b, fi) in row.iter().zip(f) {
+                p += b * fi * nu_r;
+            }
+        }
+        p
+    }
+
+    fn previous_thrust<'a>(&'a self, st: &Stage, z: &'a [f64]) -> &'a [f64] {
+        match st.previous {
+            Some(o) => &z[o..o + NU],
+            None => match self.form.rate_reference {
+                RateReference::Previous => &self.f_prev,
+                RateReference::Zero => &[0.0; NU],
+            },
+        }
+    }
+
+    fn r_delta(&self, i: usize) -> f64 {
+        self.form.gamma2 * self.form.r[i]
+    }
+}
+
+/// z_k assembled from the solver's (x, u) split into a fixed buffer.
+fn stage_vector(x: &[f64], u: &[f64]) -> ([f64; NX + 2 * NU], usize) {
+    let mut z = [0.0; NX + 2 * NU];
+    z[..x.len()].copy_from_slice(x);
+    z[x.len()..x.len() + u.len()].copy_from_slice(u);
+    (z, x.len() + u.len())
+}
+
+impl OcpProblem for MpcNlp {
+    fn horizon(&self) -> usize {
+        self.form.prediction_horizon
+    }
+
+    fn dims(&self, k: usize) -> StageDims {
+        let s = &self.stages[k];
+        StageDims {
+            nx: s.nx,
+            nu: s.nu,
+            ng: s.ng,
+        }
+    }
+
+    fn initial_state(&self, x0: &mut [f64]) {
+        x0.copy_from_slice(&self.s_init);
+    }
+
+    fn bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
+        let st = &self.stages[k];
+        let pb = self.form.position_bound * self.state_relax;
+        for i in 0..3 {
+            lower[i] = -pb;
+            upper[i] = pb;
+        }
+        for i in 0..st.nu {
+            lower[st.nx + i] = -self.thrust_bound;
+            upper[st.nx + i] = self.thrust_bound;
+        }
+    }
+
+    fn path_bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
+        if k < self.form.prediction_horizon {
+            lower[0] = self.form.power_min;
+            upper[0] = self.form.power_max;
+        } else {
+            lower.copy_from_slice(&self.targets[k]);
+            upper.copy_from_slice(&self.targets[k]);
+        }
+    }
+
+    fn dynamics(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        next: &mut [f64],
+        jac: Option<&mut [f64]>,
+    ) -> Result<(), EvalError> {
+        let st = &self.stages[k];
+        let (z, nz) = stage_vector(x, u);
+        let zeta: [f64; NX] = z[..NX].try_into().expect("12 states");
+        let f: [f64; NU] = z[st.thrust..st.thrust + NU].try_into().expect("6 thrusts");
+        let nxn = self.stages[k + 1].nx;
+        let (dt, n) = (self.form.interval, self.form.substeps);
+        match jac {
+            None => {
+                let xn = uuv::interval(&self.model, &zeta, &f, dt, n);
+                next[..NX].copy_from_slice(&xn);
+            }
+            Some(jac) => {
+                let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
+                next[..NX].copy_from_slice(&ij.x_next);
+                jac[..nxn * nz].iter_mut().for_each(|v| *v = 0.0);
+                for c in 0..NX {
+                    for r in 0..NX {
+                        jac[c * nxn + r] = ij.a[(r, c)];
+                    }
+                }
+                for c in 0..NU {
+                    for r in 0..NX {
+                        jac[(st.thrust + c) * nxn + r] = ij.b[(r, c)];
+                    }
+                }
+                if nxn > NX {
+                    for c in 0..NU {
+                        jac[(st.thrust + c) * nxn + NX + c] = 1.0;
+                    }
+                }
+            }
+        }
+        if nxn > NX {
+            next[NX..NX + NU].copy_from_slice(&f);
+        }
+        if next[..nxn].iter().any(|v| !v.is_finite()) {
+            return Err(EvalError {
+                function: "dynamics",
+                stage: k,
+                message: "non-finite state".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn cost(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        grad: Option<&mut [f64]>,
+    ) -> Result<f64, EvalError> {
+        let st = &self.stages[k];
+        let (z, nz) = stage_vector(x, u);
+        let target = &self.targets[k];
+        let terminal = k == self.form.prediction_horizon;
+        let scale = if terminal { self.form.gamma3 } else { 1.0 };
+        let mut grad = grad;
+        if let Some(g) = grad.as_deref_mut() {
+            g[..nz].iter_mut().for_each(|v| *v = 0.0);
+        }
+        let mut value = 0.0;
+        // eᵀQe (Q_f = γ₃Q at the terminal stage)
+        for i in 0..NX {
+            let e = target[i] - z[i];
+            let q = scale * self.form.q[i];
+            value += q * e * e;
+            if let Some(g) = grad.as_deref_mut() {
+                g[i] -= 2.0 * q * e;
+            }
+        }
+        if terminal {
+            return Ok(value);
+        }
+        let f = &z[st.thrust..st.thrust + NU];
+        // f_TᵀRf_T
+        for i in 0..NU {
+            value += self.form.r[i] * f[i] * f[i];
+            if let Some(g) = grad.as_deref_mut() {
+                g[st.thrust + i] += 2.0 * self.form.r[i] * f[i];
+            }
+        }
+        // γ₁ p(f_T, ν) (Eq. 20, 21)
+        if self.power_cost {
+            let nu = &z[6..NX];
+            let g1 = self.form.gamma1;
+            value += g1 * self.system_power(f, nu);
+            if let Some(g) = grad.as_deref_mut() {
+                for r in 0..NU {
+                    for c in 0..NU {
+                        g[6 + r] += g1 * self.b_t[r][c] * f[c];
+                        g[st.thrust + c] += g1 * self.b_t[r][c] * nu[r];
+                    }
+                }
+            }
+        }
+        // Δf_Tᵀ R_δ Δf_T (Eq. 24, 25)
+        if st.rate_cost {
+            let prev = self.previous_thrust(st, &z);
+            for i in 0..NU {
+                let d = f[i] - prev[i];
+                let w = self.r_delta(i);
+                value += w * d * d;
+                if let Some(g) = grad.as_deref_mut() {
+                    g[st.thrust + i] += 2.0 * w * d;
+                    if let Some(o) = st.previous {
+                        g[o + i] -= 2.0 * w * d;
+                    }
+                }
+            }
+        }
+        Ok(value)
+    }
+
+    fn add_cost_hessian(
+        &self,
+        k: usize,
+        _x: &[f64],
+        _u: &[f64],
+        hess: &mut [f64],
+    ) -> Result<(), EvalError> {
+        let st = &self.stages[k];
+        let nz = st.nx + st.nu;
+        let terminal = k == self.form.prediction_horizon;
+        let scale = if terminal { self.form.gamma3 } else { 1.0 };
+        let mut add = |i: usize, j: usize, v: f64| hess[j * nz + i] += v;
+        for i in 0..NX {
+            add(i, i, 2.0 * scale * self.form.q[i]);
+        }
+        if terminal {
+            return Ok(());
+        }
+        let t = st.thrust;
+        for i in 0..NU {
+            add(t + i, t + i, 2.0 * self.form.r[i]);
+        }
+        if self.power_cost {
+            let g1 = self.form.gamma1;
+            for r in 0..NU {
+                for c in 0..NU {
+                    add(6 + r, t + c, g1 * self.b_t[r][c]);
+                    add(t + c, 6 + r, g1 * self.b_t[r][c]);
+                }
+            }
+        }
+        if st.rate_cost {
+            for i in 0..NU {
+                let w = 2.0 * self.r_delta(i);
+                add(t + i, t + i, w);
+                if let Some(o) = st.previous {
+                    add(o + i, o + i, w);
+                    add(o + i, t + i, -w);
+                    add(t + i, o + i, -w);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn path(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        g: &mut [f64],
+        jac: Option<&mut [f64]>,
+    ) -> Result<(), EvalError> {
+        let st = &self.stages[k];
+        let (z, nz) = stage_vector(x, u);
+        if k == self.form.prediction_horizon {
+            // Terminal equality ζ(N_p) = ζ_d.
+            g[..NX].copy_from_slice(&z[..NX]);
+            if let Some(j) = jac {
+                j[..NX * nz].iter_mut().for_each(|v| *v = 0.0);
+                for i in 0..NX {
+                    j[i * NX + i] = 1.0;
+                }
+            }
+            return Ok(());
+        }
+        // p(f_T, ν) (Eq. 20)
+        let f = &z[st.thrust..st.thrust + NU];
+        let nu = &z[6..NX];
+        g[0] = self.system_power(f, nu);
+        if let Some(j) = jac {
+            j[..nz].iter_mut().for_each(|v| *v = 0.0);
+            for r in 0..NU {
+                for c in 0..NU {
+                    j[6 + r] += self.b_t[r][c] * f[c];
+                    j[st.thrust + c] += self.b_t[r][c] * nu[r];
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn add_path_hessian(
+        &self,
+        k: usize,
+        _x: &[f64],
+        _u: &[f64],
+        m: &[f64],
+        hess: &mut [f64],
+    ) -> Result<(), EvalError> {
+        if k == self.form.prediction_horizon || m.is_empty() {
+            return Ok(());
+        }
+        let st = &self.stages[k];
+        let nz = st.nx + st.nu;
+        for r in 0..NU {
+            for c in 0..NU {
+                let v = m[0] * self.b_t[r][c];
+                hess[(st.thrust + c) * nz + 6 + r] += v;
+                hess[(6 + r) * nz + st.thrust + c] += v;
+            }
+        }
+        Ok(())
+    }
+
+    fn add_dynamics_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        hess: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        let st = &self.stages[k];
+        let (z, _) = stage_vector(x, u);
+        let nz = st.nx + st.nu;
+        let zeta: [f64; NX] = z[..NX].try_into().expect("12 states");
+        let f: [f64; NU] = z[st.thrust..st.thrust + NU].try_into().expect("6 thrusts");
+        let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
+        let h = uuv::interval_hessian(
+            &self.model,
+            &zeta,
+            &f,
+            self.form.interval,
+            self.form.substeps,
+            &lambda,
+        );
+        // (x, u) order of the 18×18 block → positions in z_k.
+        let map = |i: usize| if i < NX { i } else { st.thrust + i - NX };
+        for j in 0..NX + NU {
+            for i in 0..NX + NU {
+                let v = h[(i, j)];
+                if v != 0.0 {
+                    hess[map(j) * nz + map(i)] += v;
+                }
+            }
+        }
+        Ok(true)
+    }
+}
