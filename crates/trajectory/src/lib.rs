@@ -1,1 +1,18 @@
-//! Reference trajectories: waypoint sets, the LIPB interpolator, net-pen pattern generators and presets.
+//! Reference trajectories for the net-pen inspection: waypoint sets (UUV Simulator's YAML, or
+//! TOML), the LIPB interpolator as UUV Simulator builds it (lines + quintic Bézier blends, path
+//! parameter linear in time) or an arc-length time law with a bounded speed, the full 12-state
+//! reference ζ_d(t), net-pen pattern generators and the Blue Endeavour preset.
+//!
+//! Pure Rust, independent of the vehicle crates: the simulator, the MPC runner and the ROS 2
+//! node all read references from here.
+
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod vec3;
+pub mod waypoint;
+pub mod waypoint_file;
+
+pub use error::{PatternError, SiteError, TrajectoryError, WaypointError, WaypointProblem};
+pub use waypoint::{Frame, Waypoint, WaypointSet};
+pub use waypoint_file::FileFormat;
