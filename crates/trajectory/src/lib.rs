@@ -8,11 +8,27 @@
 
 #![deny(missing_docs)]
 
+pub mod arc_length;
+pub mod blend;
+pub mod clock;
 pub mod error;
+pub mod heading;
+pub mod options;
+pub mod path;
+pub mod reference;
+pub mod reference_trajectory;
+pub mod segment;
+pub mod spline;
+pub mod summary;
 pub mod vec3;
 pub mod waypoint;
 pub mod waypoint_file;
 
 pub use error::{PatternError, SiteError, TrajectoryError, WaypointError, WaypointProblem};
+pub use options::{TimeLaw, TrajectoryOptions};
+pub use path::{Path, PathPoint};
+pub use reference::Reference;
+pub use reference_trajectory::Trajectory;
+pub use summary::Summary;
 pub use waypoint::{Frame, Waypoint, WaypointSet};
 pub use waypoint_file::FileFormat;
