@@ -1,1 +1,20 @@
-//! Tables, figures and reports.
+//! Figures and reports. Every figure is drawn once per backend and written as PNG and SVG of
+//! the same content; text uses an embedded DejaVu Sans through plotters' pure-Rust `ab_glyph`
+//! path (no fontconfig or freetype on the machine).
+
+#![deny(missing_docs)]
+
+pub mod clip;
+pub mod error;
+pub mod figure;
+pub mod font;
+pub mod key;
+pub mod line_chart;
+pub mod palette;
+pub mod style;
+pub mod trajectory_figures;
+
+pub use error::{DrawError, ReportError};
+pub use figure::{save, Figure, FigureFiles};
+pub use line_chart::{LineChart, Series};
+pub use trajectory_figures::{TopView, TrajectoryDrawing, View3d};
