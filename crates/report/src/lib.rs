@@ -11,6 +11,7 @@ pub mod font;
 pub mod key;
 pub mod line_chart;
 pub mod palette;
+pub mod reference_csv;
 pub mod style;
 pub mod trajectory_figures;
 

@@ -219,13 +219,33 @@ fn waypoint(item: &Value, file: &str, index: usize) -> Result<Waypoint, Waypoint
     })
 }
 
-/// A short rendering of a value for error messages.
+/// A short one-line rendering of a value for error messages.
 fn show(v: &Value) -> String {
-    let text = serde_yaml::to_string(v).unwrap_or_else(|_| "?".into());
-    let one_line = text.split_whitespace().collect::<Vec<_>>().join(" ");
-    if one_line.chars().count() > 60 {
-        one_line.chars().take(57).collect::<String>() + "..."
+    let text = compact(v);
+    if text.chars().count() > 60 {
+        text.chars().take(57).collect::<String>() + "..."
     } else {
-        one_line
+        text
+    }
+}
+
+fn compact(v: &Value) -> String {
+    match v {
+        Value::Null => "nothing".into(),
+        Value::Bool(b) => b.to_string(),
+        Value::Number(n) => n.to_string(),
+        Value::String(s) => format!("{s:?}"),
+        Value::Sequence(items) => format!(
+            "[{}]",
+            items.iter().map(compact).collect::<Vec<_>>().join(", ")
+        ),
+        Value::Mapping(map) => format!(
+            "{{{}}}",
+            map.iter()
+                .map(|(k, v)| format!("{}: {}", compact(k), compact(v)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        Value::Tagged(tagged) => compact(&tagged.value),
     }
 }
