@@ -16,6 +16,7 @@ use crate::patterns::{DepthKnot, HalfCircle, LawnMower, NetApproach, PenArc, Rou
 /// The preset.
 pub const BLUE_ENDEAVOUR: Preset = Preset {
     name: "blue-endeavour",
+    title: "Blue Endeavour net-pen inspection",
     description: "Blue Endeavour net-pen inspection, 88 waypoints (our reconstruction, not the paper's waypoints)",
     file: "configs/trajectories/blue-endeavour.yaml",
     text: include_str!("../../../../configs/trajectories/blue-endeavour.yaml"),

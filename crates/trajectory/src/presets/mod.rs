@@ -18,6 +18,8 @@ pub use blue_endeavour::BLUE_ENDEAVOUR;
 pub struct Preset {
     /// Name used on the command line, e.g. `blue-endeavour`.
     pub name: &'static str,
+    /// A title for figures.
+    pub title: &'static str,
     /// One line saying what it is (and whose it is).
     pub description: &'static str,
     /// Path of the shipped waypoint file, relative to the workspace root.
