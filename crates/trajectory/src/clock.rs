@@ -1,7 +1,6 @@
 //! Time laws: where on the path the reference is at time t.
 
 use crate::arc_length::ArcLength;
-use crate::error::TrajectoryError;
 use crate::options::{TimeLaw, TrajectoryOptions};
 use crate::path::{Path, PathPoint};
 
@@ -32,19 +31,15 @@ pub enum Clock {
 }
 
 impl Clock {
-    /// Resolve the time law of `options` for a path whose waypoints allow `speeds`.
-    pub fn new(
-        options: &TrajectoryOptions,
-        path: &Path,
-        arc: &ArcLength,
-        speeds: &[f64],
-    ) -> Result<Clock, TrajectoryError> {
+    /// Resolve the time law of `options` (already validated) for a path whose waypoints
+    /// allow `speeds` (non-empty, positive).
+    pub fn new(options: &TrajectoryOptions, path: &Path, arc: &ArcLength, speeds: &[f64]) -> Clock {
         let start = options.start_time;
         match options.time_law {
             TimeLaw::Lipb => {
                 let mean = speeds.iter().sum::<f64>() / speeds.len() as f64;
                 let duration = options.duration.unwrap_or(path.nominal_length() / mean);
-                Ok(Clock::Lipb { start, duration })
+                Clock::Lipb { start, duration }
             }
             TimeLaw::ArcLength => {
                 let length = arc.total();
@@ -59,13 +54,13 @@ impl Clock {
                         (length / speed + ramp, ramp, speed)
                     }
                 };
-                Ok(Clock::ArcLength {
+                Clock::ArcLength {
                     start,
                     duration,
                     cruise_speed,
                     ramp,
                     length,
-                })
+                }
             }
         }
     }

@@ -41,7 +41,7 @@ impl Trajectory {
             .iter()
             .map(|w| w.max_forward_speed)
             .collect();
-        let clock = Clock::new(options, &path, &arc, &speeds)?;
+        let clock = Clock::new(options, &path, &arc, &speeds);
         let heading = Heading::new(&path, &waypoints);
         Ok(Trajectory {
             waypoints,

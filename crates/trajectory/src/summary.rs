@@ -37,11 +37,15 @@ impl Trajectory {
         }
     }
 
-    /// The largest speed ‖η̇₁‖ over references sampled every `dt` seconds, m/s.
+    /// The largest reference speed ‖η̇₁‖ sampled every `dt` seconds from t0 to the end, m/s.
     pub fn max_speed(&self, dt: f64) -> f64 {
-        self.sample(dt)
-            .iter()
-            .map(|r| r.speed())
+        if !(dt.is_finite() && dt > 0.0) {
+            return f64::NAN;
+        }
+        let steps = (self.duration() / dt).ceil() as usize;
+        (0..=steps)
+            .map(|i| (self.start_time() + i as f64 * dt).min(self.end_time()))
+            .map(|t| crate::vec3::norm(self.world_velocity(t)))
             .fold(0.0, f64::max)
     }
 }
