@@ -127,7 +127,9 @@ impl Trajectory {
     }
 
     /// The full reference at t: pose, body twist, world velocity, acceleration, path fraction.
-    /// Before t0 it is the first point at rest; after the end, the last point at rest.
+    /// Before t0 it is the first point at rest; after the end, the last point at rest. The
+    /// acceleration is the backward difference of the velocity, so where the velocity jumps
+    /// (LIPB starts and stops at full speed, as UUV Simulator does) it spikes for one step.
     pub fn reference(&self, t: f64) -> Reference {
         let velocity = self.world_velocity(t);
         let acceleration = scale(
