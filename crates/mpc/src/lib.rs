@@ -3,12 +3,15 @@
 #![deny(missing_docs)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod bench;
 pub mod case;
 pub mod formulation;
+pub mod mpc_solver;
 pub mod nlp;
 pub mod variant;
 
 pub use case::{solve_case, CaseConfig, CaseResult, SolveCase};
 pub use formulation::{Formulation, FormulationError, RateReference, Terminal};
+pub use mpc_solver::{MpcError, MpcSolver, WarmStart};
 pub use nlp::{MpcNlp, NU, NX};
 pub use variant::{UnknownVariant, Variant};

@@ -5,7 +5,7 @@
 //! beat calls into a general BLAS. None of these allocate.
 
 /// Dot product of two equal-length slices, with four independent accumulators.
-#[inline]
+#[inline(always)]
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     debug_assert_eq!(a.len(), b.len());
     let mut acc = [0.0f64; 4];
@@ -25,7 +25,7 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// y += alpha * x.
-#[inline]
+#[inline(always)]
 pub fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     debug_assert_eq!(x.len(), y.len());
     for (yi, xi) in y.iter_mut().zip(x) {
@@ -39,7 +39,77 @@ pub fn norm_inf(a: &[f64]) -> f64 {
     a.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
+/// C (m×n) += A (m×k) · B (k×n), register-blocked in tiles of up to 4×4 (the compiler keeps a
+/// tile in vector registers when built with AVX2/FMA). With `lower`, tiles entirely above the
+/// diagonal are skipped (only the lower triangle of a square C is wanted).
+#[inline(always)]
+pub fn gemm_nn_acc(m: usize, n: usize, k: usize, a: &[f64], b: &[f64], c: &mut [f64], lower: bool) {
+    debug_assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n);
+    let mut j0 = 0;
+    while j0 < n {
+        let nj = (n - j0).min(4);
+        let mut i0 = if lower { j0 - j0 % 4 } else { 0 };
+        while i0 < m {
+            let mi = (m - i0).min(4);
+            macro_rules! dispatch {
+                ($($mi:literal, $nj:literal);*) => {
+                    match (mi, nj) {
+                        $(($mi, $nj) => tile::<$mi, $nj>(m, k, a, b, c, i0, j0),)*
+                        _ => unreachable!(),
+                    }
+                };
+            }
+            dispatch!(4,4; 4,3; 4,2; 4,1; 3,4; 3,3; 3,2; 3,1; 2,4; 2,3; 2,2; 2,1; 1,4; 1,3; 1,2; 1,1);
+            i0 += 4;
+        }
+        j0 += 4;
+    }
+}
+
+/// One MI×NJ tile of C += A B, accumulated in registers over the whole inner dimension.
+#[inline(always)]
+fn tile<const MI: usize, const NJ: usize>(
+    m: usize,
+    k: usize,
+    a: &[f64],
+    b: &[f64],
+    c: &mut [f64],
+    i0: usize,
+    j0: usize,
+) {
+    let mut acc = [[0.0f64; MI]; NJ];
+    let bcols: [&[f64]; NJ] = core::array::from_fn(|q| &b[(j0 + q) * k..(j0 + q + 1) * k]);
+    for p in 0..k {
+        let ap: &[f64; MI] = a[p * m + i0..p * m + i0 + MI].try_into().unwrap();
+        for q in 0..NJ {
+            let bv = bcols[q][p];
+            for r in 0..MI {
+                acc[q][r] += ap[r] * bv;
+            }
+        }
+    }
+    for q in 0..NJ {
+        let col: &mut [f64; MI] = (&mut c[(j0 + q) * m + i0..(j0 + q) * m + i0 + MI])
+            .try_into()
+            .unwrap();
+        for r in 0..MI {
+            col[r] += acc[q][r];
+        }
+    }
+}
+
+/// Bᵀ (n×m) of A (m×n).
+#[inline(always)]
+pub fn transpose(m: usize, n: usize, a: &[f64], at: &mut [f64]) {
+    for j in 0..n {
+        for i in 0..m {
+            at[i * n + j] = a[j * m + i];
+        }
+    }
+}
+
 /// C (m×n) = beta·C + A (m×k) · B (k×n).
+#[inline(always)]
 pub fn gemm_nn(m: usize, n: usize, k: usize, a: &[f64], b: &[f64], beta: f64, c: &mut [f64]) {
     debug_assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n);
     for j in 0..n {
@@ -59,6 +129,7 @@ pub fn gemm_nn(m: usize, n: usize, k: usize, a: &[f64], b: &[f64], beta: f64, c:
 }
 
 /// C (m×n) = beta·C + Aᵀ B with A (k×m), B (k×n).
+#[inline(always)]
 pub fn gemm_tn(m: usize, n: usize, k: usize, a: &[f64], b: &[f64], beta: f64, c: &mut [f64]) {
     debug_assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n);
     for j in 0..n {
@@ -72,6 +143,7 @@ pub fn gemm_tn(m: usize, n: usize, k: usize, a: &[f64], b: &[f64], beta: f64, c:
 }
 
 /// y (m) = beta·y + A (m×n) x.
+#[inline(always)]
 pub fn gemv_n(m: usize, n: usize, a: &[f64], x: &[f64], beta: f64, y: &mut [f64]) {
     if beta == 0.0 {
         y[..m].iter_mut().for_each(|v| *v = 0.0);
@@ -86,6 +158,7 @@ pub fn gemv_n(m: usize, n: usize, a: &[f64], x: &[f64], beta: f64, y: &mut [f64]
 }
 
 /// y (n) = beta·y + Aᵀ x with A (m×n).
+#[inline(always)]
 pub fn gemv_t(m: usize, n: usize, a: &[f64], x: &[f64], beta: f64, y: &mut [f64]) {
     for j in 0..n {
         let v = dot(&a[j * m..(j + 1) * m], &x[..m]);
@@ -96,6 +169,7 @@ pub fn gemv_t(m: usize, n: usize, a: &[f64], x: &[f64], beta: f64, y: &mut [f64]
 /// In-place lower Cholesky factor of the symmetric n×n matrix `a` (reads the lower
 /// triangle, writes L there and zeros above). Fails with the pivot index if a pivot is not
 /// positive (the matrix is not positive definite) or not finite.
+#[inline(always)]
 pub fn potrf(n: usize, a: &mut [f64]) -> Result<(), usize> {
     for j in 0..n {
         // a[j..n, j] -= L[j..n, 0..j] · L[j, 0..j]ᵀ
@@ -126,6 +200,7 @@ pub fn potrf(n: usize, a: &mut [f64]) -> Result<(), usize> {
 }
 
 /// Solve L X = B in place (L n×n lower, B n×m).
+#[inline(always)]
 pub fn trsm_lower(n: usize, m: usize, l: &[f64], b: &mut [f64]) {
     for c in 0..m {
         let col = &mut b[c * n..(c + 1) * n];
@@ -134,6 +209,7 @@ pub fn trsm_lower(n: usize, m: usize, l: &[f64], b: &mut [f64]) {
 }
 
 /// Solve L x = b in place.
+#[inline(always)]
 pub fn trsv_lower(n: usize, l: &[f64], b: &mut [f64]) {
     for j in 0..n {
         let xj = b[j] / l[j * n + j];
@@ -145,6 +221,7 @@ pub fn trsv_lower(n: usize, l: &[f64], b: &mut [f64]) {
 }
 
 /// Solve Lᵀ x = b in place.
+#[inline(always)]
 pub fn trsv_lower_t(n: usize, l: &[f64], b: &mut [f64]) {
     for j in (0..n).rev() {
         let s = dot(&l[j * n + j + 1..(j + 1) * n], &b[j + 1..n]);
@@ -153,6 +230,7 @@ pub fn trsv_lower_t(n: usize, l: &[f64], b: &mut [f64]) {
 }
 
 /// C (n×n) −= Yᵀ Y with Y (k×n); writes both triangles.
+#[inline(always)]
 pub fn syrk_tn_sub(n: usize, k: usize, y: &[f64], c: &mut [f64]) {
     for j in 0..n {
         for i in j..n {
@@ -165,7 +243,20 @@ pub fn syrk_tn_sub(n: usize, k: usize, y: &[f64], c: &mut [f64]) {
     }
 }
 
+/// C (n×n) −= Yᵀ Y with Y (k×n); writes the lower triangle only.
+#[inline(always)]
+pub fn syrk_tn_sub_lower(n: usize, k: usize, y: &[f64], c: &mut [f64], scratch: &mut [f64]) {
+    // −Yᵀ into scratch (n×k), then C += (−Yᵀ) Y by the blocked product.
+    for j in 0..n {
+        for i in 0..k {
+            scratch[i * n + j] = -y[j * k + i];
+        }
+    }
+    gemm_nn_acc(n, n, k, scratch, y, c, true);
+}
+
 /// Copy the lower triangle of a square matrix onto its upper triangle.
+#[inline(always)]
 pub fn symmetrize_from_lower(n: usize, a: &mut [f64]) {
     for j in 0..n {
         for i in j + 1..n {

@@ -399,6 +399,32 @@ impl Solver {
         }
     }
 
+    /// Shift the point one stage towards the start, for warm-starting the next MPC step
+    /// (Algorithm 6): stage k takes stage k+1's values (states, inputs, path rows and all their
+    /// multipliers, component by component where the dimensions overlap); the last stage keeps
+    /// its own, so it is repeated.
+    pub fn shift_stages(&mut self) {
+        let lay = &self.layout;
+        let it = &mut self.cur;
+        for k in 0..lay.horizon() {
+            let (a, b) = (lay.dims[k], lay.dims[k + 1]);
+            let (za, zb) = (lay.z_off[k], lay.z_off[k + 1]);
+            let nxm = a.nx.min(b.nx);
+            let num = a.nu.min(b.nu);
+            for v in [&mut it.z, &mut it.zl, &mut it.zu] {
+                v.copy_within(zb..zb + nxm, za);
+                v.copy_within(zb + b.nx..zb + b.nx + num, za + a.nx);
+            }
+            let (xa, xb) = (lay.x_off[k], lay.x_off[k + 1]);
+            it.pi.copy_within(xb..xb + nxm, xa);
+            let ngm = a.ng.min(b.ng);
+            let (ga, gb) = (lay.g_off[k], lay.g_off[k + 1]);
+            for v in [&mut it.s, &mut it.y, &mut it.vl, &mut it.vu] {
+                v.copy_within(gb..gb + ngm, ga);
+            }
+        }
+    }
+
     /// The current point as an independent [`KktPoint`](crate::KktPoint) in the problem's
     /// units (allocates; for checking, not for the control loop).
     pub fn kkt_point(&self) -> crate::KktPoint {

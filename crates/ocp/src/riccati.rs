@@ -13,7 +13,8 @@
 //! failed Cholesky factorisation of some R̃_k is the inertia test.
 
 use crate::dense::{
-    dot, gemm_nn, gemm_tn, gemv_n, gemv_t, potrf, syrk_tn_sub, trsv_lower, trsv_lower_t,
+    dot, gemm_nn_acc, gemv_n, gemv_t, potrf, symmetrize_from_lower, syrk_tn_sub_lower, transpose,
+    trsv_lower, trsv_lower_t,
 };
 use crate::layout::Layout;
 
@@ -108,11 +109,21 @@ pub struct Riccati {
     scratch_m: Vec<f64>,
     /// Scratch: the stage's (nz × nz) Z block.
     scratch_z: Vec<f64>,
+    /// Scratch: [A B]ᵀ.
+    scratch_jt: Vec<f64>,
     /// Scratch vectors.
     scratch_t: Vec<f64>,
     scratch_q: Vec<f64>,
     /// The regularisation of the last factorisation.
     delta: f64,
+}
+
+/// Whether the CPU has AVX2 and FMA (checked once).
+#[cfg(target_arch = "x86_64")]
+fn has_avx2_fma() -> bool {
+    use std::sync::OnceLock;
+    static HAS: OnceLock<bool> = OnceLock::new();
+    *HAS.get_or_init(|| is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"))
 }
 
 /// Failure of the factorisation: R̃_k not positive definite at this stage.
@@ -141,6 +152,7 @@ impl Riccati {
             y_vec: vec![0.0; layout.nz_total()],
             scratch_m: vec![0.0; max_nx * max_nz],
             scratch_z: vec![0.0; max_nz * max_nz],
+            scratch_jt: vec![0.0; max_nx * max_nz],
             scratch_t: vec![0.0; max_nx.max(max_nz)],
             scratch_q: vec![0.0; max_nz],
             delta: 0.0,
@@ -161,6 +173,26 @@ impl Riccati {
     /// Backward sweep: factorise with diagonal regularisation `delta` added to every W_k,
     /// and run the vector sweep for the stored right-hand side (`grad`, `resid`).
     pub fn factor(&mut self, layout: &Layout, delta: f64) -> Result<(), NotPositiveDefinite> {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { self.factor_avx2(layout, delta) };
+        }
+        self.factor_generic(layout, delta)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn factor_avx2(
+        &mut self,
+        layout: &Layout,
+        delta: f64,
+    ) -> Result<(), NotPositiveDefinite> {
+        self.factor_generic(layout, delta)
+    }
+
+    #[inline(always)]
+    fn factor_generic(&mut self, layout: &Layout, delta: f64) -> Result<(), NotPositiveDefinite> {
         let n = layout.horizon();
         self.delta = delta;
         // Terminal stage: P_N = W_N + δI.
@@ -178,19 +210,23 @@ impl Riccati {
             let nxn = layout.dims[k + 1].nx;
             let jac = &self.jac[self.off.jac[k]..self.off.jac[k + 1]];
             let pn = &self.p_mat[self.off.p[k + 1]..self.off.p[k + 2]];
-            // M = P [A B];  Z = W + δI + [A B]ᵀ M
+            // M = P [A B] (skipping the Jacobian's zeros);  Z = W + δI + [A B]ᵀ M, lower
+            // triangle only (everything read below lives there).
             let m = &mut self.scratch_m[..nxn * nz];
-            gemm_nn(nxn, nz, nxn, pn, jac, 0.0, m);
+            m.iter_mut().for_each(|v| *v = 0.0);
+            gemm_nn_acc(nxn, nz, nxn, pn, jac, m, false);
+            let jt = &mut self.scratch_jt[..nz * nxn];
+            transpose(nxn, nz, jac, jt);
             let z = &mut self.scratch_z[..nz * nz];
             z.copy_from_slice(&self.hess[self.off.hess[k]..self.off.hess[k + 1]]);
-            gemm_tn(nz, nz, nxn, jac, m, 1.0, z);
-            for i in 0..nz {
-                z[i * nz + i] += delta;
+            gemm_nn_acc(nz, nz, nxn, jt, m, z, true);
+            for j in 0..nz {
+                z[j * nz + j] += delta;
             }
             // P_k starts as Q̃ (top-left nx × nx of Z).
             let pk = &mut self.p_mat[self.off.p[k]..self.off.p[k + 1]];
             for j in 0..nx {
-                pk[j * nx..(j + 1) * nx].copy_from_slice(&z[j * nz..j * nz + nx]);
+                pk[j * nx + j..(j + 1) * nx].copy_from_slice(&z[j * nz + j..j * nz + nx]);
             }
             if nu > 0 {
                 let l = &mut self.l_mat[self.off.l[k]..self.off.l[k + 1]];
@@ -206,8 +242,9 @@ impl Riccati {
                     col.copy_from_slice(&z[j * nz + nx..j * nz + nz]);
                     trsv_lower(nu, l, col);
                 }
-                syrk_tn_sub(nx, nu, y, pk);
+                syrk_tn_sub_lower(nx, nu, y, pk, &mut self.scratch_jt);
             }
+            symmetrize_from_lower(nx, pk);
         }
         self.backward_vectors(layout, None, false, n);
         Ok(())
@@ -217,6 +254,34 @@ impl Riccati {
     /// (the stored one if None) and the stored residuals (or zero ones), from stage `last`
     /// down to 0 (stages after `last` must have a zero gradient when residuals are zero).
     fn backward_vectors(
+        &mut self,
+        layout: &Layout,
+        grad: Option<&[f64]>,
+        zero_resid: bool,
+        last: usize,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { self.backward_vectors_avx2(layout, grad, zero_resid, last) };
+        }
+        self.backward_vectors_generic(layout, grad, zero_resid, last)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn backward_vectors_avx2(
+        &mut self,
+        layout: &Layout,
+        grad: Option<&[f64]>,
+        zero_resid: bool,
+        last: usize,
+    ) {
+        self.backward_vectors_generic(layout, grad, zero_resid, last)
+    }
+
+    #[inline(always)]
+    fn backward_vectors_generic(
         &mut self,
         layout: &Layout,
         grad: Option<&[f64]>,
