@@ -40,6 +40,12 @@ struct SolverArgs {
     /// Target lookahead in seconds.
     #[arg(long, default_value_t = 1.6)]
     lookahead: f64,
+    /// Initial barrier parameter of warm starts (the solver's `mu_warm`).
+    #[arg(long)]
+    mu_warm: Option<f64>,
+    /// Print the solver's iteration log of this control step (to standard error).
+    #[arg(long, value_name = "STEP")]
+    verbose_step: Option<usize>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
@@ -84,6 +90,11 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         let mut opts = BenchOptions::paper(v);
         opts.steps = a.steps;
         opts.lookahead = a.lookahead;
+        opts.verbose_step = a.verbose_step;
+        if let Some(mu) = a.mu_warm {
+            opts.settings.mu_warm = mu;
+            opts.settings.validate().map_err(|e| CliError(format!("--mu-warm: {e}")))?;
+        }
         opts.warm = match a.warm {
             WarmArg::Primal => WarmStart::ShiftPrimal,
             WarmArg::PrimalDual => WarmStart::ShiftPrimalDual,

@@ -53,6 +53,8 @@ pub struct BenchOptions {
     pub settings: Settings,
     /// The formulation (variant, options); the paper's by default.
     pub formulation: Formulation,
+    /// Print the solver's iteration log for this step.
+    pub verbose_step: Option<usize>,
 }
 
 impl BenchOptions {
@@ -65,6 +67,7 @@ impl BenchOptions {
             warm: WarmStart::ShiftPrimalDual,
             settings: Settings::default(),
             formulation: Formulation::paper(variant),
+            verbose_step: None,
         }
     }
 }
@@ -163,6 +166,12 @@ pub fn run(
             nlp.set_constant_target(&target);
             nlp.set_previous_thrust(&f_prev);
             nlp.set_relaxation(relax_s, base_bound * relax_c);
+        }
+        let verbose = opts.verbose_step == Some(k);
+        if verbose || opts.verbose_step.is_some_and(|s| s + 1 == k) {
+            let mut st = mpc.solver().settings().clone();
+            st.verbose = verbose;
+            mpc.solver_mut().set_settings(st).map_err(MpcError::Setup)?;
         }
         let info = mpc.solve(warm);
         let ok = info.status.is_success();

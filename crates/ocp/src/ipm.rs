@@ -491,7 +491,7 @@ impl Solver {
             Start::Cold => self.settings.mu_init,
             _ => self.settings.mu_warm,
         };
-        self.push_primal_into_bounds();
+        self.push_primal_into_bounds(start);
 
         // First evaluation: derivatives, scaling, then slacks and duals.
         let t = Instant::now();
@@ -1387,20 +1387,10 @@ impl Solver {
     }
 
     /// IPOPT's bound push: move the primal point strictly inside its bounds.
-    fn push_primal_into_bounds(&mut self) {
-        let kappa = self.settings.bound_push;
+    fn push_primal_into_bounds(&mut self, start: Start) {
+        let kappa = self.bound_push(start);
         for i in 0..self.cur.z.len() {
-            let (l, h) = (self.zlo[i], self.zhi[i]);
-            let z = &mut self.cur.z[i];
-            if l.is_finite() && h.is_finite() {
-                let pl = (kappa * l.abs().max(1.0)).min(BOUND_FRAC * (h - l));
-                let pu = (kappa * h.abs().max(1.0)).min(BOUND_FRAC * (h - l));
-                *z = z.max(l + pl).min(h - pu);
-            } else if l.is_finite() {
-                *z = z.max(l + kappa * l.abs().max(1.0));
-            } else if h.is_finite() {
-                *z = z.min(h - kappa * h.abs().max(1.0));
-            }
+            self.cur.z[i] = project_into(self.cur.z[i], self.zlo[i], self.zhi[i], kappa);
         }
         // x_0 is fixed by x_0 = x̂: start there (if inside its bounds).
         let r = self.layout.zx(0);
@@ -1413,9 +1403,12 @@ impl Solver {
     }
 
     fn init_slacks_and_duals(&mut self, start: Start) {
-        let mu = self.mu;
-        let kappa = self.settings.bound_push;
+        let kappa = self.bound_push(start);
         let warm_duals = start == Start::WarmPrimalDual;
+        if warm_duals {
+            self.mu = self.barrier_of_given_point(kappa);
+        }
+        let mu = self.mu;
         for i in 0..self.gval.len() {
             let g = self.gval[i];
             if self.row_eq[i] {
@@ -1424,16 +1417,7 @@ impl Solver {
                 }
             } else {
                 let (l, h) = (self.glo[i], self.ghi[i]);
-                let mut s = g;
-                if l.is_finite() && h.is_finite() {
-                    let pl = (kappa * l.abs().max(1.0)).min(BOUND_FRAC * (h - l));
-                    let pu = (kappa * h.abs().max(1.0)).min(BOUND_FRAC * (h - l));
-                    s = s.max(l + pl).min(h - pu);
-                } else if l.is_finite() {
-                    s = s.max(l + kappa * l.abs().max(1.0));
-                } else if h.is_finite() {
-                    s = s.min(h - kappa * h.abs().max(1.0));
-                }
+                let s = project_into(g, l, h, kappa);
                 self.cur.s[i] = s;
                 if warm_duals {
                     let y = self.cur.y[i];
@@ -1480,41 +1464,52 @@ impl Solver {
                 self.cur.zu[i] = if h.is_finite() { mu / (h - z) } else { 0.0 };
             }
         }
-        if warm_duals {
-            // Start the barrier at the average complementarity of the given point.
-            let (sum, cnt) = self.complementarity_sum();
-            if cnt > 0 {
-                self.mu = (sum / cnt as f64).clamp(self.settings.mu_min, self.settings.mu_init);
-            }
+    }
+
+    /// The bound push of a start: IPOPT's for a cold start, a small one for warm starts (the
+    /// previous solution's active bounds should stay nearly active).
+    fn bound_push(&self, start: Start) -> f64 {
+        match start {
+            Start::Cold => self.settings.bound_push,
+            _ => self.settings.warm_bound_push,
         }
     }
 
-    fn complementarity_sum(&self) -> (f64, usize) {
+    /// The barrier parameter a warm start begins with: the average complementarity of the
+    /// given point (slacks projected as the initialisation will), within [mu_min, mu_warm].
+    fn barrier_of_given_point(&self, kappa: f64) -> f64 {
         let mut sum = 0.0;
-        let mut cnt = 0;
+        let mut cnt = 0usize;
         for i in 0..self.cur.z.len() {
+            let z = self.cur.z[i];
             if self.zlo[i].is_finite() {
-                sum += (self.cur.z[i] - self.zlo[i]) * self.cur.zl[i];
+                sum += (z - self.zlo[i]) * self.cur.zl[i].max(0.0);
                 cnt += 1;
             }
             if self.zhi[i].is_finite() {
-                sum += (self.zhi[i] - self.cur.z[i]) * self.cur.zu[i];
+                sum += (self.zhi[i] - z) * self.cur.zu[i].max(0.0);
                 cnt += 1;
             }
         }
         for i in 0..self.gval.len() {
-            if !self.row_eq[i] {
-                if self.glo[i].is_finite() {
-                    sum += (self.cur.s[i] - self.glo[i]) * self.cur.vl[i];
-                    cnt += 1;
-                }
-                if self.ghi[i].is_finite() {
-                    sum += (self.ghi[i] - self.cur.s[i]) * self.cur.vu[i];
-                    cnt += 1;
-                }
+            if self.row_eq[i] {
+                continue;
+            }
+            let (l, h) = (self.glo[i], self.ghi[i]);
+            let s = project_into(self.gval[i], l, h, kappa);
+            if l.is_finite() {
+                sum += (s - l) * self.cur.vl[i].max(0.0);
+                cnt += 1;
+            }
+            if h.is_finite() {
+                sum += (h - s) * self.cur.vu[i].max(0.0);
+                cnt += 1;
             }
         }
-        (sum, cnt)
+        if cnt == 0 {
+            return self.settings.mu_warm;
+        }
+        (sum / cnt as f64).clamp(self.settings.mu_min, self.settings.mu_warm)
     }
 
     /// Least-squares estimate of the equality multipliers (IPOPT's initial multipliers):
@@ -2322,6 +2317,21 @@ fn barrier_objective_of(solver: &Solver, it: &Iterate, objective: f64) -> f64 {
         }
     }
     phi - mu * logs
+}
+
+/// IPOPT's projection of a value strictly inside [l, h] with relative push κ.
+fn project_into(v: f64, l: f64, h: f64, kappa: f64) -> f64 {
+    if l.is_finite() && h.is_finite() {
+        let pl = (kappa * l.abs().max(1.0)).min(BOUND_FRAC * (h - l));
+        let pu = (kappa * h.abs().max(1.0)).min(BOUND_FRAC * (h - l));
+        v.max(l + pl).min(h - pu)
+    } else if l.is_finite() {
+        v.max(l + kappa * l.abs().max(1.0))
+    } else if h.is_finite() {
+        v.min(h - kappa * h.abs().max(1.0))
+    } else {
+        v
+    }
 }
 
 fn nonfinite(function: &'static str, stage: usize) -> EvalError {

@@ -47,6 +47,9 @@ pub struct Settings {
     pub mu_rti: f64,
     /// Minimal distance of the initial point to its bounds, relative (IPOPT's `bound_push`).
     pub bound_push: f64,
+    /// The bound push of warm starts (smaller: the previous solution's active bounds stay
+    /// nearly active).
+    pub warm_bound_push: f64,
     /// Print one line per iteration to standard error.
     pub verbose: bool,
 }
@@ -69,6 +72,7 @@ impl Default for Settings {
             real_time_iteration: false,
             mu_rti: 1e-6,
             bound_push: 1e-2,
+            warm_bound_push: 1e-5,
             verbose: false,
         }
     }
@@ -112,6 +116,7 @@ impl Settings {
             ("obj_scaling_max_gradient", self.obj_scaling_max_gradient),
             ("mu_rti", self.mu_rti),
             ("bound_push", self.bound_push),
+            ("warm_bound_push", self.warm_bound_push),
         ];
         for (field, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -141,6 +146,13 @@ impl Settings {
                 field: "acceptable_tol",
                 value: self.acceptable_tol.to_string(),
                 requirement: "at least `tol`",
+            });
+        }
+        if self.warm_bound_push >= 0.5 {
+            return Err(SettingsError {
+                field: "warm_bound_push",
+                value: self.warm_bound_push.to_string(),
+                requirement: "< 0.5",
             });
         }
         if self.bound_push >= 0.5 {
@@ -181,7 +193,7 @@ setters!(
     tol: f64, constr_viol_tol: f64, dual_inf_tol: f64, compl_inf_tol: f64, acceptable_tol: f64,
     max_iter: usize, max_time: f64, hessian: HessianMode, mu_init: f64, mu_warm: f64, mu_min: f64,
     obj_scaling_max_gradient: f64,
-    real_time_iteration: bool, mu_rti: f64, bound_push: f64, verbose: bool,
+    real_time_iteration: bool, mu_rti: f64, bound_push: f64, warm_bound_push: f64, verbose: bool,
 );
 
 impl SettingsBuilder {
