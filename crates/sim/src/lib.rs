@@ -1,3 +1,4 @@
 //! The world the controllers are tested in: plant simulator, ocean current, closed-loop runner, logs and metrics.
 
+pub mod current;
 pub mod plant;

@@ -180,6 +180,7 @@ impl<T: Real, const N: usize> MulAssign<f64> for Dual<T, N> {
 }
 
 impl<T: Real, const N: usize> Real for Dual<T, N> {
+    const SKIP_ZERO_COEFFICIENTS: bool = true;
     #[inline(always)]
     fn from_f64(value: f64) -> Self {
         Self::constant(T::from_f64(value))

@@ -53,16 +53,25 @@ fn to_rows(m: &Matrix6<f64>) -> [[f64; 6]; 6] {
     core::array::from_fn(|r| core::array::from_fn(|c| m[(r, c)]))
 }
 
-/// y = A x for a constant 6×6 `A`; zero entries cost nothing.
+/// y = A x for a constant 6×6 `A`; for dual numbers zero entries cost nothing.
 #[inline(always)]
 pub(crate) fn mat6_vec<S: Real>(a: &[[f64; 6]; 6], x: &[S; 6]) -> [S; 6] {
     build(
         #[inline(always)]
         |r| {
+            let row = &a[r];
+            if !S::SKIP_ZERO_COEFFICIENTS {
+                return x[0] * row[0]
+                    + x[1] * row[1]
+                    + x[2] * row[2]
+                    + x[3] * row[3]
+                    + x[4] * row[4]
+                    + x[5] * row[5];
+            }
             let mut acc: Option<S> = None;
             for c in 0..6 {
-                if a[r][c] != 0.0 {
-                    let term = x[c] * a[r][c];
+                if row[c] != 0.0 {
+                    let term = x[c] * row[c];
                     acc = Some(match acc {
                         Some(sum) => sum + term,
                         None => term,

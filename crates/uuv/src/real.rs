@@ -40,6 +40,9 @@ pub trait Real:
     fn abs(self) -> Self;
     /// Reciprocal `1 / x`.
     fn recip(self) -> Self;
+    /// True when multiplying by a constant costs more than a branch (dual numbers), so the
+    /// model's constant-matrix products skip zero coefficients; false for `f64`.
+    const SKIP_ZERO_COEFFICIENTS: bool;
     /// Zero.
     fn zero() -> Self {
         Self::from_f64(0.0)
@@ -47,6 +50,7 @@ pub trait Real:
 }
 
 impl Real for f64 {
+    const SKIP_ZERO_COEFFICIENTS: bool = false;
     #[inline(always)]
     fn from_f64(value: f64) -> Self {
         value

@@ -1,0 +1,69 @@
+//! Optional Gaussian sensor noise on the state the controller sees, from a seeded PRNG.
+
+/// Standard deviations of the measurement noise, and the seed of its generator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensorNoise {
+    /// Seed of the generator (same seed, same noise).
+    pub seed: u64,
+    /// Position [m].
+    pub position: f64,
+    /// Euler angles [rad].
+    pub angle: f64,
+    /// Linear velocity [m/s].
+    pub linear_velocity: f64,
+    /// Angular velocity [rad/s].
+    pub angular_velocity: f64,
+}
+
+impl SensorNoise {
+    /// The standard deviation of state component `i`.
+    pub fn std_dev(&self, i: usize) -> f64 {
+        match i {
+            0..=2 => self.position,
+            3..=5 => self.angle,
+            6..=8 => self.linear_velocity,
+            _ => self.angular_velocity,
+        }
+    }
+}
+
+/// SplitMix64 with Box–Muller normals: small, deterministic, good enough for sensor noise.
+#[derive(Debug, Clone)]
+pub struct NoiseSource {
+    state: u64,
+    spare: Option<f64>,
+}
+
+impl NoiseSource {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        NoiseSource {
+            state: seed,
+            spare: None,
+        }
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in (0, 1].
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64
+    }
+
+    /// A standard normal sample.
+    pub fn normal(&mut self) -> f64 {
+        if let Some(s) = self.spare.take() {
+            return s;
+        }
+        let r = (-2.0 * self.uniform().ln()).sqrt();
+        let (s, c) = (2.0 * std::f64::consts::PI * self.uniform()).sin_cos();
+        self.spare = Some(r * s);
+        r * c
+    }
+}
