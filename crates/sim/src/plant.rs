@@ -180,6 +180,7 @@ impl Plant {
             ));
         }
         let h = self.config.step;
+        let start = self.time;
         let whole = (duration / h + 1e-9).floor();
         let mut flags = CommandFlags::default();
         for _ in 0..whole as u64 {
@@ -189,6 +190,7 @@ impl Plant {
         if rest > 1e-9 * h {
             flags.merge(&self.integrate(cmd, rest)?);
         }
+        self.time = start + duration; // not the rounded sum of the steps
         Ok(flags)
     }
 

@@ -1,0 +1,165 @@
+//! `eompc simulate`: the JSON it prints, the files it writes, and its errors (exit status 2).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn eompc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_eompc"))
+        .args(args)
+        .output()
+        .expect("run eompc")
+}
+
+fn numbers(v: &serde_json::Value, key: &str, n: usize) -> Vec<f64> {
+    let a = v[key]
+        .as_array()
+        .unwrap_or_else(|| panic!("{key} is an array"));
+    assert_eq!(a.len(), n, "{key} has {n} numbers");
+    a.iter().map(|x| x.as_f64().expect("number")).collect()
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("eompc-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+#[test]
+fn idle_run_prints_one_json_object_with_the_required_keys() {
+    let out = eompc(&[
+        "simulate",
+        "--controller",
+        "idle",
+        "--current",
+        "0.5",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&text).expect("stdout is exactly one JSON value");
+    assert!(json.is_object());
+    let state = numbers(&json, "final_state", 12);
+    let velocity = numbers(&json, "final_velocity_world", 3);
+    assert_eq!(json["duration_s"].as_f64(), Some(60.0));
+    assert_eq!(json["energy_wh"].as_f64(), Some(0.0), "idle uses no energy");
+    // 60 s from z = -5: floats up to the surface and drifts with the +y current
+    assert!(state[2] > -1.0 && state[2] < 0.0, "z = {}", state[2]);
+    assert!(state[1] > 10.0, "drifted along +y: y = {}", state[1]);
+    assert!(velocity[1] > 0.4, "world vy = {}", velocity[1]);
+}
+
+#[test]
+fn out_dir_gets_log_and_metrics() {
+    let dir = temp_dir("out");
+    let nested = dir.join("a/b");
+    let out = eompc(&[
+        "simulate",
+        "--controller",
+        "idle",
+        "--current",
+        "0.9",
+        "--current-direction",
+        "0",
+        "--duration",
+        "5",
+        "--start",
+        "0,0,-20",
+        "--out",
+        nested.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let log = std::fs::read_to_string(nested.join("log.csv")).unwrap();
+    let mut lines = log.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "time");
+    assert!(
+        header.contains(&"vz_world")
+            && header.contains(&"thrust_6")
+            && header.contains(&"energy_wh")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 51, "10 Hz for 5 s plus the initial row");
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    assert_eq!(rows.last().unwrap()[0], 5.0);
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(nested.join("metrics.json")).unwrap())
+            .unwrap();
+    let v = numbers(&metrics, "current_velocity_world", 3);
+    assert!((v[0] - 0.9).abs() < 1e-12 && v[1].abs() < 1e-12);
+    assert!(!nested.join("log.tmp").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_arguments_exit_2_naming_the_problem() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--start", "1,2"], "--start"),
+        (&["--start", "1,x,3"], "--start"),
+        (&["--duration", "-3"], "--duration"),
+        (&["--current", "nan"], "--current"),
+        (&["--current", "inf"], "--current"),
+        (&["--current", "-0.5"], "--current"),
+        (&["--current-direction", "inf"], "--current-direction"),
+        (&["--log-rate", "0"], "--log-rate"),
+        (&["--controller-typo"], "--controller-typo"),
+    ];
+    for (extra, name) in cases {
+        let mut args = vec!["simulate", "--controller", "idle"];
+        args.extend_from_slice(extra);
+        let out = eompc(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(name),
+            "{args:?}: stderr {err:?} should name {name}"
+        );
+        assert!(out.stdout.is_empty());
+    }
+    let out = eompc(&["simulate", "--controller", "co-mpc9"]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn bad_vehicle_file_exit_2_naming_file_and_field() {
+    let dir = temp_dir("vehicle");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.toml");
+    let text = uuv::REXROV2_TOML.replace("mass = 1862.87", "mass = -5.0");
+    std::fs::write(&file, text).unwrap();
+    let out = eompc(&[
+        "simulate",
+        "--controller",
+        "idle",
+        "--vehicle",
+        file.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad.toml") && err.contains("rigid_body.mass"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err:?}");
+    let missing = eompc(&[
+        "simulate",
+        "--controller",
+        "idle",
+        "--vehicle",
+        "/nonexistent/v.toml",
+    ]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("/nonexistent/v.toml"));
+    std::fs::remove_dir_all(&dir).ok();
+}
