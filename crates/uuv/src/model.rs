@@ -160,9 +160,9 @@ impl Model {
         }
         let mut added = params.added_mass_matrix();
         if options.added_mass == AddedMass::Diagonal {
-            added = Matrix6::from_diagonal(&added.diagonal());
+            added = Matrix6::from_diagonal(&added.diagonal()); // Eq. 3
         }
-        let mass_matrix = params.rigid_body_mass_matrix() + added;
+        let mass_matrix = params.rigid_body_mass_matrix() + added; // M = M_R + M_A (Eqs. 1, 3)
         let singular = || ParamsError::Invalid {
             source: params.name.clone(),
             field: "hydrodynamics.added_mass".into(),
@@ -212,7 +212,7 @@ impl Model {
         submerged: f64,
     ) -> [S; 12] {
         let mut xdot = self.unforced_derivative(zeta, current_world, submerged);
-        let acc = mat6_vec(&self.thrust_acceleration, thrust); // M⁻¹ B_T f_T
+        let acc = mat6_vec(&self.thrust_acceleration, thrust); // M⁻¹ B_T f_T (Eqs. 11, 14)
         for i in 0..6 {
             xdot[6 + i] += acc[i];
         }
@@ -375,7 +375,7 @@ impl Model {
         self.allocation
     }
 
-    /// τ = B_T f_T, the body wrench of the thrusters.
+    /// τ = B_T f_T (Eq. 11), the body wrench of the thrusters.
     pub fn thrust_wrench(&self, thrust: &[f64; 6]) -> [f64; 6] {
         let b = to_rows(&self.allocation);
         mat6_vec(&b, thrust)

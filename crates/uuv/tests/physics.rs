@@ -155,7 +155,7 @@ fn thrust_axis(rpy_deg: [f64; 3]) -> [f64; 3] {
 
 #[test]
 fn allocation_matches_the_thruster_poses() {
-    // plant-notes §3.3 (rexrov2_actuators.xacro): joint origin xyz [m], rpy [deg]
+    // plant-notes §3.3 (rexrov2_actuators.xacro): joint origin xyz [m], rpy [deg]; Eqs. 9–11
     let poses: [([f64; 3], [f64; 3]); 6] = [
         ([0.4878, 0.0, 0.2373], [0.0, 0.0, 90.0]),
         ([-0.8217, 0.0, 0.589], [0.0, -75.0, 0.0]),
