@@ -53,16 +53,25 @@ fn to_rows(m: &Matrix6<f64>) -> [[f64; 6]; 6] {
     core::array::from_fn(|r| core::array::from_fn(|c| m[(r, c)]))
 }
 
-/// y = A x for a constant 6×6 `A`; zero entries cost nothing.
+/// y = A x for a constant 6×6 `A`; for dual numbers zero entries cost nothing.
 #[inline(always)]
 pub(crate) fn mat6_vec<S: Real>(a: &[[f64; 6]; 6], x: &[S; 6]) -> [S; 6] {
     build(
         #[inline(always)]
         |r| {
+            let row = &a[r];
+            if !S::SKIP_ZERO_COEFFICIENTS {
+                return x[0] * row[0]
+                    + x[1] * row[1]
+                    + x[2] * row[2]
+                    + x[3] * row[3]
+                    + x[4] * row[4]
+                    + x[5] * row[5];
+            }
             let mut acc: Option<S> = None;
             for c in 0..6 {
-                if a[r][c] != 0.0 {
-                    let term = x[c] * a[r][c];
+                if row[c] != 0.0 {
+                    let term = x[c] * row[c];
                     acc = Some(match acc {
                         Some(sum) => sum + term,
                         None => term,
@@ -151,9 +160,9 @@ impl Model {
         }
         let mut added = params.added_mass_matrix();
         if options.added_mass == AddedMass::Diagonal {
-            added = Matrix6::from_diagonal(&added.diagonal());
+            added = Matrix6::from_diagonal(&added.diagonal()); // Eq. 3
         }
-        let mass_matrix = params.rigid_body_mass_matrix() + added;
+        let mass_matrix = params.rigid_body_mass_matrix() + added; // M = M_R + M_A (Eqs. 1, 3)
         let singular = || ParamsError::Invalid {
             source: params.name.clone(),
             field: "hydrodynamics.added_mass".into(),
@@ -203,7 +212,7 @@ impl Model {
         submerged: f64,
     ) -> [S; 12] {
         let mut xdot = self.unforced_derivative(zeta, current_world, submerged);
-        let acc = mat6_vec(&self.thrust_acceleration, thrust); // M⁻¹ B_T f_T
+        let acc = mat6_vec(&self.thrust_acceleration, thrust); // M⁻¹ B_T f_T (Eqs. 11, 14)
         for i in 0..6 {
             xdot[6 + i] += acc[i];
         }
@@ -366,7 +375,7 @@ impl Model {
         self.allocation
     }
 
-    /// τ = B_T f_T, the body wrench of the thrusters.
+    /// τ = B_T f_T (Eq. 11), the body wrench of the thrusters.
     pub fn thrust_wrench(&self, thrust: &[f64; 6]) -> [f64; 6] {
         let b = to_rows(&self.allocation);
         mat6_vec(&b, thrust)
