@@ -19,6 +19,8 @@ enum Command {
     Trajectory(cli::trajectory::Args),
     /// Run the plant in closed loop with a controller (or passive, `--controller idle`).
     Simulate(cli::simulate::Args),
+    /// Benchmarks: `eompc bench solver` times the MPC solver on the CasADi baseline's closed loop.
+    Bench(cli::bench::Args),
     /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
     Solve(cli::solve::Args),
 }
@@ -29,6 +31,7 @@ fn main() -> ExitCode {
         Command::Trajectory(args) => cli::trajectory::run(args),
         Command::Simulate(args) => cli::simulate::run(args),
         Command::Solve(args) => cli::solve::run(args),
+        Command::Bench(args) => cli::bench::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
