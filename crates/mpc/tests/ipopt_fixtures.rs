@@ -1,4 +1,4 @@
-//! The paper's NLP against IPOPT's solutions of it (`tests/fixtures/ipopt-reference.json`,
+//! The paper's NLP against IPOPT's solutions of it (`fixtures/ipopt-reference.json`,
 //! CasADi 3.8.2 + IPOPT 3.14 at tol 1e-8 from a cold start; see its README).
 
 use mpc::case::{cold_start, trajectories};
@@ -8,7 +8,7 @@ use serde_json::Value;
 use uuv::{Model, VehicleParams};
 
 fn fixture() -> Value {
-    let text = include_str!("fixtures/ipopt-reference.json");
+    let text = include_str!("../../../fixtures/ipopt-reference.json");
     serde_json::from_str(text).expect("fixture JSON")
 }
 

@@ -1,4 +1,5 @@
-//! The Rust controller model reproduces the CasADi reference (`shared/fixtures`, model_checks).
+//! The Rust controller model reproduces the CasADi reference (`fixtures/ipopt-reference.json`,
+//! a copy of `shared/fixtures` kept in the repository so CI has it; its model_checks).
 
 mod common;
 
@@ -11,9 +12,8 @@ fn array<const N: usize>(v: &serde_json::Value) -> [f64; N] {
 }
 
 fn model_checks() -> Vec<serde_json::Value> {
-    let path = common::shared_dir().join("fixtures/ipopt-reference.json");
-    let text = std::fs::read_to_string(&path).expect("fixture file");
-    let json: serde_json::Value = serde_json::from_str(&text).expect("fixture JSON");
+    let text = include_str!("../../../fixtures/ipopt-reference.json");
+    let json: serde_json::Value = serde_json::from_str(text).expect("fixture JSON");
     let checks = json["model_checks"]
         .as_array()
         .expect("model_checks")

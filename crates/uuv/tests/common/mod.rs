@@ -1,7 +1,6 @@
 //! Shared test helpers: a seeded PRNG, random states, central finite differences.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
 
 /// SplitMix64: small, deterministic.
 pub struct Rng(pub u64);
@@ -56,19 +55,3 @@ pub fn assert_close(what: &str, a: f64, b: f64, rel: f64, floor: f64) {
     );
 }
 
-/// The project's `shared/` folder: the nearest ancestor of the crate holding it.
-pub fn shared_dir() -> PathBuf {
-    let mut dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    loop {
-        let candidate = dir.join("shared").join("fixtures");
-        if candidate.is_dir() {
-            return dir.join("shared");
-        }
-        if !dir.pop() {
-            panic!(
-                "no shared/fixtures folder above {}",
-                env!("CARGO_MANIFEST_DIR")
-            );
-        }
-    }
-}
