@@ -73,14 +73,20 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         if v.eq_ignore_ascii_case("all") {
             variants.extend(Variant::ALL);
         } else {
-            variants.push(v.parse::<Variant>().map_err(|e| CliError(format!("--variant: {e}")))?);
+            variants.push(
+                v.parse::<Variant>()
+                    .map_err(|e| CliError(format!("--variant: {e}")))?,
+            );
         }
     }
     if a.steps == 0 {
         return Err(CliError("--steps must be at least 1".into()));
     }
     if !(a.lookahead.is_finite() && a.lookahead >= 0.0) {
-        return Err(CliError(format!("--lookahead must be a time ≥ 0 in seconds, got {}", a.lookahead)));
+        return Err(CliError(format!(
+            "--lookahead must be a time ≥ 0 in seconds, got {}",
+            a.lookahead
+        )));
     }
     let params = super::vehicle_params(None)?;
     let model = uuv::Model::controller(&params).map_err(|e| CliError(e.to_string()))?;
@@ -93,7 +99,9 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         opts.verbose_step = a.verbose_step;
         if let Some(mu) = a.mu_warm {
             opts.settings.mu_warm = mu;
-            opts.settings.validate().map_err(|e| CliError(format!("--mu-warm: {e}")))?;
+            opts.settings
+                .validate()
+                .map_err(|e| CliError(format!("--mu-warm: {e}")))?;
         }
         opts.warm = match a.warm {
             WarmArg::Primal => WarmStart::ShiftPrimal,
@@ -116,7 +124,10 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         reports.push(r);
     }
     if a.json {
-        println!("{}", serde_json::to_string(&reports).map_err(|e| CliError(e.to_string()))?);
+        println!(
+            "{}",
+            serde_json::to_string(&reports).map_err(|e| CliError(e.to_string()))?
+        );
     }
     Ok(())
 }

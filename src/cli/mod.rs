@@ -1,6 +1,7 @@
 //! One module per subcommand. Each exposes `Args` (clap) and `run(Args) -> Result<(), CliError>`.
 
 pub mod bench;
+pub mod closed_loop;
 pub mod error;
 pub mod simulate;
 pub mod solve;

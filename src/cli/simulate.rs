@@ -8,17 +8,44 @@ use sim::plant::{Plant, PlantConfig};
 use std::path::{Path, PathBuf};
 use uuv::VehicleParams;
 
-/// Who computes the thrust. Later issues add the MPC variants.
+/// Who computes the thrust.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Controller {
     /// All thrusters off: the vehicle floats up and drifts with the current.
     Idle,
+    /// Conventional MPC (Eq. 19).
+    #[value(name = "co-mpc1")]
+    CoMpc1,
+    /// Energy-optimal MPC with the system-level power term and constraint (Eq. 21).
+    #[value(name = "eo-mpc1")]
+    EoMpc1,
+    /// Energy-optimal MPC with the thrust-rate term (Eq. 24).
+    #[value(name = "eo-mpc2")]
+    EoMpc2,
+    /// Both (Eq. 25).
+    #[value(name = "eo-mpc3")]
+    EoMpc3,
 }
 
 impl Controller {
     fn name(self) -> &'static str {
         match self {
             Controller::Idle => "idle",
+            Controller::CoMpc1 => "co-mpc1",
+            Controller::EoMpc1 => "eo-mpc1",
+            Controller::EoMpc2 => "eo-mpc2",
+            Controller::EoMpc3 => "eo-mpc3",
+        }
+    }
+
+    /// The MPC variant, or None for idle.
+    pub fn variant(self) -> Option<mpc::Variant> {
+        match self {
+            Controller::Idle => None,
+            Controller::CoMpc1 => Some(mpc::Variant::CoMpc1),
+            Controller::EoMpc1 => Some(mpc::Variant::EoMpc1),
+            Controller::EoMpc2 => Some(mpc::Variant::EoMpc2),
+            Controller::EoMpc3 => Some(mpc::Variant::EoMpc3),
         }
     }
 }
@@ -35,12 +62,13 @@ pub struct Args {
     /// Current direction in the horizontal plane [deg from +x toward +y] (90 = the paper's +y).
     #[arg(long, value_name = "DEG", default_value_t = 90.0, value_parser = finite, allow_negative_numbers = true)]
     pub current_direction: f64,
-    /// Simulated time [s].
-    #[arg(long, value_name = "S", default_value_t = 60.0, value_parser = positive, allow_negative_numbers = true)]
-    pub duration: f64,
-    /// Start position in the world frame [m] (z up, depth negative); level, at rest.
-    #[arg(long, value_name = "X,Y,Z", default_value = "33.75,0,-5", value_parser = position, allow_hyphen_values = true)]
-    pub start: [f64; 3],
+    /// Simulated time [s] (idle: 60 s; a controller: until the trajectory ends).
+    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Start position in the world frame [m] (z up, depth negative); level, at rest
+    /// (idle: 33.75,0,-5; a controller: the trajectory's start).
+    #[arg(long, value_name = "X,Y,Z", value_parser = position, allow_hyphen_values = true)]
+    pub start: Option<[f64; 3]>,
     /// Folder for log.csv and metrics.json (created if missing).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -62,6 +90,45 @@ pub struct Args {
     /// Full buoyancy even at the surface (no partial submersion).
     #[arg(long)]
     pub no_partial_submersion: bool,
+    /// Controller configuration (TOML) instead of the embedded one of the variant.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Override one configuration field, e.g. `--set solver.tol=1e-6` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Trajectory preset to follow.
+    #[arg(
+        long,
+        value_name = "NAME",
+        default_value = "blue-endeavour",
+        conflicts_with = "waypoints"
+    )]
+    pub trajectory: String,
+    /// Waypoint file (YAML or TOML) to follow instead of a preset.
+    #[arg(long, value_name = "FILE")]
+    pub waypoints: Option<PathBuf>,
+    /// Computation delay of each command: `none`, `measured` (the solve time) or seconds.
+    #[arg(long, value_name = "DELAY", default_value = "none", value_parser = delay)]
+    pub delay: sim::closed_loop::Delay,
+    /// Show a progress bar (default: when standard error is a terminal).
+    #[arg(long)]
+    pub progress: bool,
+}
+
+fn delay(s: &str) -> Result<sim::closed_loop::Delay, String> {
+    use sim::closed_loop::Delay;
+    match s {
+        "none" => Ok(Delay::None),
+        "measured" => Ok(Delay::Measured),
+        other => {
+            let v = finite(other)
+                .map_err(|_| format!("expected none, measured or seconds, got '{other}'"))?;
+            if v < 0.0 {
+                return Err(format!("a delay must be ≥ 0 s, got {v}"));
+            }
+            Ok(Delay::Fixed(v))
+        }
+    }
 }
 
 fn number(s: &str) -> Result<f64, String> {
@@ -165,6 +232,11 @@ fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
 
 /// Run `eompc simulate`.
 pub fn run(args: Args) -> Result<(), CliError> {
+    if args.controller.variant().is_some() {
+        return super::closed_loop::simulate(&args);
+    }
+    let duration = args.duration.unwrap_or(60.0);
+    let start = args.start.unwrap_or([33.75, 0.0, -5.0]);
     let params = match &args.vehicle {
         Some(path) => VehicleParams::from_toml_file(path),
         None => VehicleParams::rexrov2(),
@@ -179,22 +251,20 @@ pub fn run(args: Args) -> Result<(), CliError> {
         noise: None,
     };
     let mut initial = [0.0; 12];
-    initial[..3].copy_from_slice(&args.start);
+    initial[..3].copy_from_slice(&start);
     let mut plant = Plant::new(&params, config, initial).map_err(|e| CliError(e.to_string()))?;
 
     let mut log = String::from(CSV_HEADER);
     log.push('\n');
     csv_row(&mut log, &plant);
     let mut rows = 1;
-    let (mut max_roll, mut max_pitch, mut highest_z) = (0.0f64, 0.0f64, args.start[2]);
+    let (mut max_roll, mut max_pitch, mut highest_z) = (0.0f64, 0.0f64, start[2]);
     let mut flags = sim::plant::thrusters::CommandFlags::default();
     let log_dt = 1.0 / args.log_rate;
-    let total_rows = (args.duration / log_dt - 1e-9).ceil().max(1.0) as u64;
+    let total_rows = (duration / log_dt - 1e-9).ceil().max(1.0) as u64;
     for k in 1..=total_rows {
-        let until = (k as f64 * log_dt).min(args.duration);
-        let thrust = match args.controller {
-            Controller::Idle => [0.0; 6],
-        };
+        let until = (k as f64 * log_dt).min(duration);
+        let thrust = [0.0; 6];
         let f = plant
             .advance(&thrust, until - plant.time())
             .map_err(|e| CliError(e.to_string()))?;
@@ -217,7 +287,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         current_speed: args.current,
         current_direction_deg: args.current_direction,
         current_velocity_world: plant.current_world(),
-        start: args.start,
+        start,
         final_state: plant.state(),
         final_velocity_world: plant.velocity_world(),
         energy_wh: plant.energy_wh(),

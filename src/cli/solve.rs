@@ -44,12 +44,18 @@ enum OneOrMany<T> {
 
 /// Run `eompc solve`.
 pub fn run(args: Args) -> Result<(), CliError> {
-    let text = std::fs::read_to_string(&args.case)
-        .map_err(|e| CliError::context(format!("cannot read case file {}", args.case.display()), e))?;
-    let value: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| CliError::context(format!("case file {} is not valid JSON", args.case.display()), e))?;
+    let text = std::fs::read_to_string(&args.case).map_err(|e| {
+        CliError::context(format!("cannot read case file {}", args.case.display()), e)
+    })?;
+    let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+        CliError::context(
+            format!("case file {} is not valid JSON", args.case.display()),
+            e,
+        )
+    })?;
     let parse = |v: serde_json::Value, what: String| -> Result<SolveCase, CliError> {
-        serde_json::from_value(v).map_err(|e| CliError::context(format!("{} {what}", args.case.display()), e))
+        serde_json::from_value(v)
+            .map_err(|e| CliError::context(format!("{} {what}", args.case.display()), e))
     };
     let (cases, many) = match value {
         serde_json::Value::Array(items) => (
@@ -80,8 +86,15 @@ pub fn run(args: Args) -> Result<(), CliError> {
         results.push(r);
     }
     if args.json {
-        let out = if many { OneOrMany::Many(results) } else { OneOrMany::One(results.into_iter().next().unwrap()) };
-        println!("{}", serde_json::to_string(&out).map_err(|e| CliError(e.to_string()))?);
+        let out = if many {
+            OneOrMany::Many(results)
+        } else {
+            OneOrMany::One(results.into_iter().next().unwrap())
+        };
+        println!(
+            "{}",
+            serde_json::to_string(&out).map_err(|e| CliError(e.to_string()))?
+        );
     } else {
         for (case, r) in cases.iter().zip(&results) {
             println!(

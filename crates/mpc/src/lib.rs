@@ -5,12 +5,16 @@
 
 pub mod bench;
 pub mod case;
+pub mod config;
+pub mod controller;
 pub mod formulation;
 pub mod mpc_solver;
 pub mod nlp;
 pub mod variant;
 
 pub use case::{solve_case, CaseConfig, CaseResult, SolveCase};
+pub use config::{ConfigError, ControllerConfig, ReferenceMode, PAPER_CONFIGS};
+pub use controller::{Command, CommandSource, Controller, Diagnostics, StepStatus, Target};
 pub use formulation::{Formulation, FormulationError, RateReference, Terminal};
 pub use mpc_solver::{MpcError, MpcSolver, WarmStart};
 pub use nlp::{MpcNlp, NU, NX};

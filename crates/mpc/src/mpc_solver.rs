@@ -25,6 +25,10 @@ pub enum MpcError {
     Formulation(FormulationError),
     /// The solver could not be built.
     Setup(SetupError),
+    /// The controller configuration is invalid (field, message).
+    Config(String, String),
+    /// The vehicle parameters are invalid.
+    Vehicle(String),
 }
 
 impl std::fmt::Display for MpcError {
@@ -32,6 +36,8 @@ impl std::fmt::Display for MpcError {
         match self {
             MpcError::Formulation(e) => write!(f, "controller formulation: {e}"),
             MpcError::Setup(e) => write!(f, "solver: {e}"),
+            MpcError::Config(field, m) => write!(f, "controller configuration: `{field}`: {m}"),
+            MpcError::Vehicle(m) => write!(f, "vehicle: {m}"),
         }
     }
 }

@@ -1,4 +1,5 @@
 //! The world the controllers are tested in: plant simulator, ocean current, closed-loop runner, logs and metrics.
 
+pub mod closed_loop;
 pub mod current;
 pub mod plant;

@@ -1,0 +1,421 @@
+//! A controller's configuration: the TOML of `configs/controllers/*.toml` (one per variant,
+//! the paper's values), validated, and overridable field by field (`solver.tol=1e-6`).
+
+use std::fmt;
+use std::path::Path;
+
+use ocp::{HessianMode, Settings};
+use serde::{Deserialize, Serialize};
+
+use crate::formulation::{Formulation, RateReference, Terminal};
+use crate::mpc_solver::WarmStart;
+use crate::variant::Variant;
+
+/// The embedded configurations of the four variants.
+pub const PAPER_CONFIGS: [(Variant, &str); 4] = [
+    (
+        Variant::CoMpc1,
+        include_str!("../../../configs/controllers/co-mpc1.toml"),
+    ),
+    (
+        Variant::EoMpc1,
+        include_str!("../../../configs/controllers/eo-mpc1.toml"),
+    ),
+    (
+        Variant::EoMpc2,
+        include_str!("../../../configs/controllers/eo-mpc2.toml"),
+    ),
+    (
+        Variant::EoMpc3,
+        include_str!("../../../configs/controllers/eo-mpc3.toml"),
+    ),
+];
+
+/// Everything a controller is built from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// The study's cost function.
+    pub variant: Variant,
+    /// Control rate R_c (Hz); one shooting interval is 1/R_c.
+    pub rate_hz: f64,
+    /// Horizons and integration.
+    pub horizon: HorizonConfig,
+    /// Cost weights.
+    pub weights: WeightsConfig,
+    /// Bounds and path constraints.
+    pub constraints: ConstraintsConfig,
+    /// How the reference enters.
+    pub reference: ReferenceConfig,
+    /// The interior-point solver.
+    pub solver: SolverConfig,
+    /// Algorithm 5: what happens when a solve fails.
+    pub failure: FailureConfig,
+}
+
+/// Horizons and integration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HorizonConfig {
+    /// N_p.
+    pub prediction: usize,
+    /// N_c ≤ N_p (move blocking).
+    pub control: usize,
+    /// RK4 substeps per interval.
+    pub substeps: usize,
+}
+
+/// Cost weights (SPEC §5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeightsConfig {
+    /// Diagonal of Q (12).
+    pub q: [f64; 12],
+    /// Diagonal of R (6).
+    pub r: [f64; 6],
+    /// γ₁ (power term).
+    pub gamma1: f64,
+    /// γ₂ (R_δ = γ₂ R).
+    pub gamma2: f64,
+    /// γ₃ (Q_f = γ₃ Q).
+    pub gamma3: f64,
+}
+
+/// Bounds and path constraints.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintsConfig {
+    /// |x|, |y|, |z| ≤ this (m).
+    pub position_bound: f64,
+    /// |f_T,j| ≤ this (N).
+    pub thrust_bound: f64,
+    /// The thrusters' hardware limit (N): the cap of relaxation and of every command.
+    pub thrust_hardware_limit: f64,
+    /// p(f_T, ν) ≥ this (W).
+    pub power_min: f64,
+    /// p(f_T, ν) ≤ this (W).
+    pub power_max: f64,
+    /// The power constraint on/off; absent means the variant's default (on for EO-MPC1/3).
+    #[serde(default)]
+    pub power_constraint: Option<bool>,
+    /// Terminal equality ζ(N_p) = ζ_d or none.
+    pub terminal: Terminal,
+}
+
+/// How the reference enters the problem.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceConfig {
+    /// Δf_T at k = 0 against zero (the paper) or the previous command.
+    pub rate_reference: RateReference,
+    /// One target for the whole horizon (the paper) or a per-stage preview.
+    pub mode: ReferenceMode,
+    /// The target is the reference at t + lookahead (s); 0 is the paper.
+    pub lookahead_s: f64,
+}
+
+/// Constant target or preview.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReferenceMode {
+    /// ζ_d constant over the horizon (the paper's P = [ζ_init; ζ_target]).
+    Constant,
+    /// ζ_d(k) = reference at t + lookahead + k Δt.
+    Preview,
+}
+
+/// Solver options.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverConfig {
+    /// Exact dynamics Hessian or Gauss–Newton.
+    pub hessian: HessianMode,
+    /// Convergence tolerance (scaled, as IPOPT's `tol`).
+    pub tol: f64,
+    /// Iteration limit of a normal solve (Algorithm 5 raises it after failures).
+    pub max_iter: usize,
+    /// Wall-time budget of one solve (s); absent for none.
+    #[serde(default)]
+    pub max_time_s: Option<f64>,
+    /// Warm start from the previous solution.
+    pub warm_start: WarmStartConfig,
+    /// One Newton step per control instant (real-time iteration).
+    pub real_time_iteration: bool,
+}
+
+/// Warm-start choice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WarmStartConfig {
+    /// Cold start every step.
+    None,
+    /// Shift the primal solution (CasADi's Algorithm 6).
+    Primal,
+    /// Shift primal and dual solution.
+    PrimalDual,
+}
+
+/// Algorithm 5.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FailureConfig {
+    /// max_iter grows by this per consecutive failure on the iteration limit.
+    pub max_iter_step: usize,
+    /// … up to this.
+    pub max_iter_cap: usize,
+    /// Bounds are relaxed by this factor per infeasible solve (1.05 = 5 %).
+    pub relax_factor: f64,
+    /// Cap of the position-bound relaxation (× the bound).
+    pub state_relax_cap: f64,
+}
+
+/// A configuration problem: which file, which field, what is wrong.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConfigError {
+    /// Where the configuration came from.
+    pub source: String,
+    /// The field (dotted path), if known.
+    pub field: Option<String>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.field {
+            Some(field) => write!(f, "{}: `{field}`: {}", self.source, self.message),
+            None => write!(f, "{}: {}", self.source, self.message),
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+impl ControllerConfig {
+    /// The embedded paper configuration of a variant.
+    pub fn paper(variant: Variant) -> Self {
+        let (_, text) = PAPER_CONFIGS
+            .iter()
+            .find(|(v, _)| *v == variant)
+            .expect("all variants embedded");
+        Self::from_toml_str(text, &format!("embedded {}", variant.slug()))
+            .expect("embedded configs are valid")
+    }
+
+    /// Parse and validate TOML.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ConfigError> {
+        let value: toml::Value = toml::from_str(text).map_err(|e| ConfigError {
+            source: source.into(),
+            field: None,
+            message: e
+                .to_string()
+                .lines()
+                .next()
+                .unwrap_or("invalid TOML")
+                .to_string(),
+        })?;
+        Self::from_value(value, source)
+    }
+
+    /// Read, parse and validate a TOML file.
+    pub fn from_toml_file(path: &Path) -> Result<Self, ConfigError> {
+        let source = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+            source: source.clone(),
+            field: None,
+            message: format!("cannot read: {e}"),
+        })?;
+        Self::from_toml_str(&text, &source)
+    }
+
+    /// Parse a configuration, apply `key=value` overrides (dotted paths, TOML values), validate.
+    pub fn with_overrides(
+        text: &str,
+        source: &str,
+        overrides: &[String],
+    ) -> Result<Self, ConfigError> {
+        let mut value: toml::Value = toml::from_str(text).map_err(|e| ConfigError {
+            source: source.into(),
+            field: None,
+            message: e
+                .to_string()
+                .lines()
+                .next()
+                .unwrap_or("invalid TOML")
+                .to_string(),
+        })?;
+        for o in overrides {
+            apply_override(&mut value, o).map_err(|(field, message)| ConfigError {
+                source: format!("override `{o}`"),
+                field,
+                message,
+            })?;
+        }
+        Self::from_value(value, source)
+    }
+
+    fn from_value(value: toml::Value, source: &str) -> Result<Self, ConfigError> {
+        let cfg: ControllerConfig = value.try_into().map_err(|e: toml::de::Error| ConfigError {
+            source: source.into(),
+            field: None,
+            message: e.message().to_string(),
+        })?;
+        cfg.validate().map_err(|(field, message)| ConfigError {
+            source: source.into(),
+            field: Some(field),
+            message,
+        })?;
+        Ok(cfg)
+    }
+
+    /// Check every value; the error names the field.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        let bad = |f: &str, m: String| Err((f.to_string(), m));
+        if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
+            return bad(
+                "rate_hz",
+                format!("must be a positive rate in Hz, got {}", self.rate_hz),
+            );
+        }
+        if !(self.reference.lookahead_s.is_finite() && self.reference.lookahead_s >= 0.0) {
+            return bad(
+                "reference.lookahead_s",
+                format!("must be ≥ 0 seconds, got {}", self.reference.lookahead_s),
+            );
+        }
+        let c = &self.constraints;
+        if !(c.thrust_hardware_limit.is_finite() && c.thrust_hardware_limit > 0.0) {
+            return bad(
+                "constraints.thrust_hardware_limit",
+                format!("must be > 0 N, got {}", c.thrust_hardware_limit),
+            );
+        }
+        if c.thrust_bound > c.thrust_hardware_limit {
+            return bad(
+                "constraints.thrust_bound",
+                format!(
+                    "{} N exceeds the hardware limit {} N",
+                    c.thrust_bound, c.thrust_hardware_limit
+                ),
+            );
+        }
+        let s = &self.solver;
+        if !(s.tol.is_finite() && s.tol > 0.0) {
+            return bad("solver.tol", format!("must be > 0, got {}", s.tol));
+        }
+        if s.max_iter == 0 {
+            return bad("solver.max_iter", "must be at least 1".into());
+        }
+        if let Some(t) = s.max_time_s {
+            if !(t > 0.0) {
+                return bad("solver.max_time_s", format!("must be > 0 seconds, got {t}"));
+            }
+        }
+        let f = &self.failure;
+        if !(f.relax_factor.is_finite() && f.relax_factor >= 1.0) {
+            return bad(
+                "failure.relax_factor",
+                format!("must be ≥ 1, got {}", f.relax_factor),
+            );
+        }
+        if !(f.state_relax_cap.is_finite() && f.state_relax_cap >= 1.0) {
+            return bad(
+                "failure.state_relax_cap",
+                format!("must be ≥ 1, got {}", f.state_relax_cap),
+            );
+        }
+        if f.max_iter_cap < s.max_iter {
+            return bad(
+                "failure.max_iter_cap",
+                format!("must be ≥ solver.max_iter ({})", s.max_iter),
+            );
+        }
+        self.formulation()
+            .validate()
+            .map_err(|e| (format!("formulation.{}", e.field), e.message))?;
+        Ok(())
+    }
+
+    /// Δt = 1/R_c.
+    pub fn interval(&self) -> f64 {
+        1.0 / self.rate_hz
+    }
+
+    /// The optimal-control problem's data.
+    pub fn formulation(&self) -> Formulation {
+        Formulation {
+            variant: self.variant,
+            prediction_horizon: self.horizon.prediction,
+            control_horizon: self.horizon.control,
+            interval: self.interval(),
+            substeps: self.horizon.substeps,
+            q: self.weights.q,
+            r: self.weights.r,
+            gamma1: self.weights.gamma1,
+            gamma2: self.weights.gamma2,
+            gamma3: self.weights.gamma3,
+            position_bound: self.constraints.position_bound,
+            thrust_bound: self.constraints.thrust_bound,
+            power_min: self.constraints.power_min,
+            power_max: self.constraints.power_max,
+            power_constraint: self.constraints.power_constraint,
+            terminal: self.constraints.terminal,
+            rate_reference: self.reference.rate_reference,
+        }
+    }
+
+    /// The solver settings of a normal step.
+    pub fn settings(&self) -> Settings {
+        Settings {
+            tol: self.solver.tol,
+            max_iter: self.solver.max_iter,
+            max_time: self.solver.max_time_s.unwrap_or(f64::INFINITY),
+            hessian: self.solver.hessian,
+            real_time_iteration: self.solver.real_time_iteration,
+            ..Settings::default()
+        }
+    }
+
+    /// The warm start of a step after a successful one.
+    pub fn warm_start(&self) -> WarmStart {
+        match self.solver.warm_start {
+            WarmStartConfig::None => WarmStart::Cold,
+            WarmStartConfig::Primal => WarmStart::ShiftPrimal,
+            WarmStartConfig::PrimalDual => WarmStart::ShiftPrimalDual,
+        }
+    }
+}
+
+/// Set `a.b.c = value` in a TOML document; the value is parsed as TOML (a bare word is a
+/// string). Unknown paths are created and then rejected by the schema.
+fn apply_override(doc: &mut toml::Value, spec: &str) -> Result<(), (Option<String>, String)> {
+    let (path, raw) = spec
+        .split_once('=')
+        .ok_or((None, "expected key=value, e.g. solver.tol=1e-6".to_string()))?;
+    let path = path.trim();
+    if path.is_empty() {
+        return Err((None, "empty key".into()));
+    }
+    let parsed: toml::Value = match toml::from_str::<toml::Table>(&format!("v = {}", raw.trim())) {
+        Ok(t) => t
+            .get("v")
+            .cloned()
+            .unwrap_or(toml::Value::String(raw.trim().into())),
+        Err(_) => toml::Value::String(raw.trim().to_string()),
+    };
+    let mut node = doc;
+    let parts: Vec<&str> = path.split('.').collect();
+    for (i, part) in parts.iter().enumerate() {
+        let table = node
+            .as_table_mut()
+            .ok_or((Some(parts[..i].join(".")), "is not a table".to_string()))?;
+        if i + 1 == parts.len() {
+            table.insert(part.to_string(), parsed);
+            return Ok(());
+        }
+        node = table
+            .entry(part.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    }
+    Ok(())
+}

@@ -1,0 +1,351 @@
+//! `Controller::step(measured state, reference) -> Command`: one MPC step with the warm start of
+//! Algorithm 6, the failure handling of Algorithm 5, and a command that is always finite and
+//! within the thruster limits.
+
+use ocp::Status;
+use serde::Serialize;
+use uuv::{Model, VehicleParams};
+
+use crate::config::{ControllerConfig, ReferenceMode};
+use crate::mpc_solver::{MpcError, MpcSolver, WarmStart};
+use crate::nlp::{NU, NX};
+
+/// Where the command of a step came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CommandSource {
+    /// f_T(0) of this step's solution.
+    Solution,
+    /// f_T(k) of the last successful plan, k steps after it was made (Algorithm 5's fallback).
+    PreviousPlan(usize),
+    /// Zero thrust: no plan left.
+    Zero,
+}
+
+/// How a step went.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepStatus {
+    /// The solver succeeded.
+    Solved,
+    /// The solver failed; Algorithm 5 acted and a fallback command was sent.
+    Failed,
+    /// The measured state or the reference was not finite (or the wrong size); never solved.
+    RejectedInput,
+}
+
+/// Diagnostics of one step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Diagnostics {
+    /// How the step went.
+    pub status: StepStatus,
+    /// The solver's status (none if the input was rejected).
+    pub solver_status: Option<Status>,
+    /// Interior-point iterations.
+    pub iterations: usize,
+    /// Wall time of the solve (µs).
+    pub solve_time_us: f64,
+    /// Objective of the returned solution (NaN if rejected).
+    pub predicted_cost: f64,
+    /// p(f_T, ν) of the command at the measured twist (Eq. 20), W.
+    pub system_power_w: f64,
+    /// Largest |p(f_T(k), ν(k))| over the planned horizon, W (NaN without a plan).
+    pub planned_power_max_w: f64,
+    /// Whether this step's problem had relaxed bounds (Algorithm 5).
+    pub bounds_relaxed: bool,
+    /// The thrust bound of this step's problem (N).
+    pub thrust_bound: f64,
+    /// Consecutive failed steps, this one included.
+    pub consecutive_failures: usize,
+    /// Where the command came from.
+    pub source: CommandSource,
+}
+
+/// What a step returns.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Command {
+    /// Thrust of each thruster (N): finite and within ±the hardware limit, always.
+    pub thrust: [f64; NU],
+    /// How it was obtained.
+    pub diagnostics: Diagnostics,
+}
+
+/// The reference given to a step.
+#[derive(Clone, Copy, Debug)]
+pub enum Target<'a> {
+    /// One target state for the whole horizon (the paper).
+    Constant(&'a [f64; NX]),
+    /// A target per stage, k = 0..=N_p (the preview).
+    Preview(&'a [[f64; NX]]),
+}
+
+/// A model-predictive controller of the study.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    config: ControllerConfig,
+    mpc: MpcSolver,
+    base_thrust_bound: f64,
+    hardware_limit: f64,
+    thrust_bound: f64,
+    state_relax: f64,
+    max_iter: usize,
+    consecutive_failures: usize,
+    /// The last successful plan f_T(0..N_p) and how many steps ago it was made.
+    plan: Vec<[f64; NU]>,
+    plan_age: Option<usize>,
+    last_command: [f64; NU],
+    solved_once: bool,
+}
+
+impl Controller {
+    /// Build a controller (its solver's memory is allocated here).
+    pub fn new(config: ControllerConfig, params: &VehicleParams) -> Result<Self, MpcError> {
+        config
+            .validate()
+            .map_err(|(field, message)| MpcError::Config(field, message))?;
+        let model = Model::controller(params).map_err(|e| MpcError::Vehicle(e.to_string()))?;
+        let mpc = MpcSolver::new(model, config.formulation(), config.settings())?;
+        let np = config.horizon.prediction;
+        Ok(Controller {
+            base_thrust_bound: config.constraints.thrust_bound,
+            hardware_limit: config.constraints.thrust_hardware_limit,
+            thrust_bound: config.constraints.thrust_bound,
+            state_relax: 1.0,
+            max_iter: config.solver.max_iter,
+            consecutive_failures: 0,
+            plan: vec![[0.0; NU]; np],
+            plan_age: None,
+            last_command: [0.0; NU],
+            solved_once: false,
+            mpc,
+            config,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The control interval Δt = 1/R_c (s).
+    pub fn interval(&self) -> f64 {
+        self.config.interval()
+    }
+
+    /// Number of per-stage targets a preview step takes (N_p + 1).
+    pub fn preview_len(&self) -> usize {
+        self.config.horizon.prediction + 1
+    }
+
+    /// The underlying MPC solver (its last solution, for logging).
+    pub fn mpc(&self) -> &MpcSolver {
+        &self.mpc
+    }
+
+    /// Forget everything learnt so far (plan, warm start, relaxation).
+    pub fn reset(&mut self) {
+        self.mpc.reset();
+        self.thrust_bound = self.base_thrust_bound;
+        self.state_relax = 1.0;
+        self.max_iter = self.config.solver.max_iter;
+        self.consecutive_failures = 0;
+        self.plan_age = None;
+        self.last_command = [0.0; NU];
+        self.solved_once = false;
+    }
+
+    /// One control step with a constant target (the paper).
+    pub fn step(&mut self, measured: &[f64; NX], target: &[f64; NX]) -> Command {
+        self.step_with(measured, Target::Constant(target))
+    }
+
+    /// One control step with a per-stage reference (k = 0..=N_p).
+    pub fn step_preview(&mut self, measured: &[f64; NX], targets: &[[f64; NX]]) -> Command {
+        self.step_with(measured, Target::Preview(targets))
+    }
+
+    /// One control step.
+    pub fn step_with(&mut self, measured: &[f64; NX], target: Target<'_>) -> Command {
+        let valid = measured.iter().all(|v| v.is_finite())
+            && match target {
+                Target::Constant(t) => t.iter().all(|v| v.is_finite()),
+                Target::Preview(ts) => {
+                    ts.len() == self.preview_len() && ts.iter().flatten().all(|v| v.is_finite())
+                }
+            };
+        if !valid {
+            return self.fallback(StepStatus::RejectedInput, None, 0, 0.0, f64::NAN, measured);
+        }
+        let relaxed = self.state_relax > 1.0 || self.thrust_bound > self.base_thrust_bound;
+        {
+            let last = self.last_command;
+            let (relax, bound) = (self.state_relax, self.thrust_bound);
+            let nlp = self.mpc.nlp_mut();
+            nlp.set_initial_state(measured);
+            match target {
+                Target::Constant(t) => nlp.set_constant_target(t),
+                Target::Preview(ts) => {
+                    for (k, t) in ts.iter().enumerate() {
+                        nlp.set_stage_target(k, t);
+                    }
+                }
+            }
+            nlp.set_previous_thrust(&last);
+            nlp.set_relaxation(relax, bound);
+        }
+        let warm = if self.solved_once {
+            self.config.warm_start()
+        } else {
+            WarmStart::Cold
+        };
+        let info = self.mpc.solve(warm);
+        let solve_time_us = info.timing.total * 1e6;
+        let ok = info.status.is_success() || info.status == Status::RealTimeStep;
+        if !ok {
+            self.on_failure(info.status);
+            return self.fallback(
+                StepStatus::Failed,
+                Some(info.status),
+                info.iterations,
+                solve_time_us,
+                info.objective,
+                measured,
+            );
+        }
+        // Success: store the plan, restore the original bounds and iteration limit.
+        let (np, nc) = (self.config.horizon.prediction, self.config.horizon.control);
+        let mut planned_power_max = 0.0f64;
+        for k in 0..np {
+            let f = self.mpc.thrust(k.min(nc - 1));
+            self.plan[k] = self.sanitize(&f);
+            let nu = self.mpc.predicted_state(k);
+            planned_power_max =
+                planned_power_max.max(self.mpc.nlp().system_power(&f, &nu[6..]).abs());
+        }
+        self.plan_age = Some(0);
+        self.solved_once = true;
+        self.consecutive_failures = 0;
+        let bound_used = self.thrust_bound;
+        if relaxed || self.max_iter != self.config.solver.max_iter {
+            self.restore();
+        }
+        let thrust = self.plan[0];
+        self.last_command = thrust;
+        Command {
+            thrust,
+            diagnostics: Diagnostics {
+                status: StepStatus::Solved,
+                solver_status: Some(info.status),
+                iterations: info.iterations,
+                solve_time_us,
+                predicted_cost: info.objective,
+                system_power_w: self.mpc.nlp().system_power(&thrust, &measured[6..]),
+                planned_power_max_w: planned_power_max,
+                bounds_relaxed: relaxed,
+                thrust_bound: bound_used,
+                consecutive_failures: 0,
+                source: CommandSource::Solution,
+            },
+        }
+    }
+
+    /// Algorithm 5 after a failed solve.
+    fn on_failure(&mut self, status: Status) {
+        self.consecutive_failures += 1;
+        let f = &self.config.failure;
+        match status {
+            Status::MaxIterations | Status::MaxTime => {
+                self.max_iter = (self.config.solver.max_iter
+                    + f.max_iter_step * self.consecutive_failures)
+                    .min(f.max_iter_cap);
+                let mut s = self.mpc.solver().settings().clone();
+                s.max_iter = self.max_iter;
+                // The settings were validated when built; changing max_iter keeps them valid.
+                let _ = self.mpc.solver_mut().set_settings(s);
+            }
+            Status::LocallyInfeasible => {
+                self.state_relax = (self.state_relax * f.relax_factor).min(f.state_relax_cap);
+                self.thrust_bound = (self.thrust_bound * f.relax_factor).min(self.hardware_limit);
+                self.mpc.reset();
+            }
+            _ => self.mpc.reset(),
+        }
+    }
+
+    fn restore(&mut self) {
+        self.state_relax = 1.0;
+        self.thrust_bound = self.base_thrust_bound;
+        if self.max_iter != self.config.solver.max_iter {
+            self.max_iter = self.config.solver.max_iter;
+            let mut s = self.mpc.solver().settings().clone();
+            s.max_iter = self.max_iter;
+            let _ = self.mpc.solver_mut().set_settings(s);
+        }
+    }
+
+    /// The safe command of a step without a usable solution: the previous plan while it
+    /// lasts, else zero thrust.
+    fn fallback(
+        &mut self,
+        status: StepStatus,
+        solver_status: Option<Status>,
+        iterations: usize,
+        solve_time_us: f64,
+        cost: f64,
+        measured: &[f64; NX],
+    ) -> Command {
+        let (thrust, source) = match self.plan_age {
+            Some(age) if age + 1 < self.plan.len() => {
+                self.plan_age = Some(age + 1);
+                (self.plan[age + 1], CommandSource::PreviousPlan(age + 1))
+            }
+            _ => {
+                self.plan_age = None;
+                ([0.0; NU], CommandSource::Zero)
+            }
+        };
+        let thrust = self.sanitize(&thrust);
+        self.last_command = thrust;
+        let nu: [f64; 6] = core::array::from_fn(|i| {
+            if measured[6 + i].is_finite() {
+                measured[6 + i]
+            } else {
+                0.0
+            }
+        });
+        Command {
+            thrust,
+            diagnostics: Diagnostics {
+                status,
+                solver_status,
+                iterations,
+                solve_time_us,
+                predicted_cost: cost,
+                system_power_w: self.mpc.nlp().system_power(&thrust, &nu),
+                planned_power_max_w: f64::NAN,
+                bounds_relaxed: self.state_relax > 1.0
+                    || self.thrust_bound > self.base_thrust_bound,
+                thrust_bound: self.thrust_bound,
+                consecutive_failures: self.consecutive_failures,
+                source,
+            },
+        }
+    }
+
+    /// Finite and within ±min(thrust bound in use, hardware limit).
+    fn sanitize(&self, f: &[f64; NU]) -> [f64; NU] {
+        let lim = self.thrust_bound.min(self.hardware_limit);
+        core::array::from_fn(|i| {
+            if f[i].is_finite() {
+                f[i].clamp(-lim, lim)
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// Whether the configuration asks for a per-stage preview.
+    pub fn uses_preview(&self) -> bool {
+        self.config.reference.mode == ReferenceMode::Preview
+    }
+}

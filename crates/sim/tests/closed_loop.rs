@@ -1,0 +1,220 @@
+//! The closed loop: each controller converges onto a straight line, the idle vehicle rises,
+//! the power-constrained controllers never plan beyond their bounds, and the metrics are
+//! right on hand-made logs.
+
+use mpc::{Controller, ControllerConfig, StepStatus, Variant};
+use sim::closed_loop::{compute_metrics, mean_absolute_error, run, LogRow, Policy, Scenario};
+use sim::current::OceanCurrent;
+use sim::plant::PlantConfig;
+use trajectory::{TimeLaw, Trajectory, TrajectoryOptions, WaypointSet};
+use uuv::VehicleParams;
+
+/// A straight line along +x at depth 5 m, 0.2 m/s.
+fn straight_line() -> Trajectory {
+    let set = WaypointSet::from_points(&[[20.0, 0.0, -5.0], [40.0, 0.0, -5.0]], 0.2).unwrap();
+    let opts = TrajectoryOptions {
+        time_law: TimeLaw::ArcLength,
+        ramp_s: 2.0,
+        ..TrajectoryOptions::default()
+    };
+    Trajectory::new(&set, &opts).unwrap()
+}
+
+fn controller(v: Variant, overrides: &[&str]) -> Controller {
+    let text = mpc::PAPER_CONFIGS.iter().find(|(x, _)| *x == v).unwrap().1;
+    let ov: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let cfg = ControllerConfig::with_overrides(text, "test", &ov).unwrap();
+    Controller::new(cfg, &VehicleParams::rexrov2().unwrap()).unwrap()
+}
+
+/// Start 0.5 m to the side of the line and 0.3 m deep, at rest. With the per-stage preview
+/// the reference is a motion the vehicle can fly, so the only lasting error is the plant's
+/// difference from the controller's model (full added mass, rotor lag): the loop must take
+/// out at least 95 % of the start offset (error < 2.5 cm) and hold the heading within 0.5°
+/// (ψ carries 80 times the weight of roll and pitch, which settle where their small weight
+/// balances the thrust it would take to level them, about 1° of pitch at 0.2 m/s).
+#[test]
+fn each_variant_converges_onto_a_straight_line() {
+    let traj = straight_line();
+    let params = VehicleParams::rexrov2().unwrap();
+    for v in Variant::ALL {
+        // EO-MPC2/3 against the previous command: against zero they cannot hold the buoyancy
+        // (SPEC §6a) and float a few centimetres high, by design of the paper's cost.
+        let mut c = controller(
+            v,
+            &[
+                "reference.mode=\"preview\"",
+                "reference.rate_reference=\"previous\"",
+            ],
+        );
+        let start = {
+            let mut s = traj.reference(0.0).state;
+            s[1] += 0.5;
+            s[2] -= 0.3;
+            s[6..].iter_mut().for_each(|x| *x = 0.0);
+            s
+        };
+        let scenario = Scenario {
+            duration: Some(40.0),
+            start: Some(start),
+            ..Scenario::default()
+        };
+        let mut policy = Policy::Mpc(Box::new(c.clone()));
+        let out = run(&mut policy, &traj, &scenario, &params, &mut |_, _| {}).unwrap();
+        let tail = &out.rows[out.rows.len() - 25..];
+        let worst = tail.iter().map(|r| r.position_error_m).fold(0.0, f64::max);
+        let yaw = tail
+            .iter()
+            .map(|r| {
+                sim::closed_loop::angle_difference(r.reference[5], r.state[5])
+                    .abs()
+                    .to_degrees()
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 0.025,
+            "{v}: position error {worst} m in the last 5 s"
+        );
+        assert!(yaw < 0.5, "{v}: heading error {yaw}° in the last 5 s");
+        assert_eq!(out.metrics.failures, 0, "{v}");
+        assert!(out
+            .rows
+            .iter()
+            .all(|r| r.command.iter().all(|f| f.is_finite() && f.abs() <= 800.0)));
+        c.reset();
+    }
+}
+
+#[test]
+fn the_idle_vehicle_rises() {
+    let traj = straight_line();
+    let params = VehicleParams::rexrov2().unwrap();
+    let scenario = Scenario {
+        duration: Some(10.0),
+        ..Scenario::default()
+    };
+    let out = run(&mut Policy::Idle, &traj, &scenario, &params, &mut |_, _| {}).unwrap();
+    // Net buoyancy 270 N accelerates M₃₃ ≈ 5500 kg towards the 0.23 m/s terminal speed: it
+    // rises by more than a metre in 10 s and is close to that speed by then.
+    let z0 = out.rows[0].state[2];
+    let z1 = out.metrics.final_state[2];
+    assert!(z1 > z0 + 1.0, "rose from {z0} to {z1}");
+    assert!(
+        out.metrics.final_velocity_world[2] > 0.2,
+        "{:?}",
+        out.metrics.final_velocity_world
+    );
+    assert_eq!(out.metrics.energy_wh, 0.0);
+}
+
+/// A 3 m start offset in a 0.9 m/s cross current makes large errors, so the power bound
+/// binds; EO-MPC1 and EO-MPC3 must never plan beyond ±500 W when they report a solution,
+/// while CO-MPC1 (no such constraint) does.
+#[test]
+fn power_constrained_variants_never_plan_beyond_the_bound() {
+    let traj = straight_line();
+    let params = VehicleParams::rexrov2().unwrap();
+    let start = {
+        let mut s = traj.reference(0.0).state;
+        s[1] += 3.0;
+        s[6..].iter_mut().for_each(|x| *x = 0.0);
+        s
+    };
+    let scenario = Scenario {
+        duration: Some(20.0),
+        start: Some(start),
+        plant: PlantConfig {
+            current: OceanCurrent::horizontal(0.9, 90.0),
+            ..PlantConfig::default()
+        },
+        ..Scenario::default()
+    };
+    let mut peak = std::collections::HashMap::new();
+    for v in [Variant::CoMpc1, Variant::EoMpc1, Variant::EoMpc3] {
+        let mut policy = Policy::Mpc(Box::new(controller(
+            v,
+            &["solver.hessian=\"gauss-newton\""],
+        )));
+        let out = run(&mut policy, &traj, &scenario, &params, &mut |_, _| {}).unwrap();
+        let solved: Vec<&LogRow> = out
+            .rows
+            .iter()
+            .filter(|r| r.status == Some(StepStatus::Solved))
+            .collect();
+        assert!(solved.len() > out.rows.len() / 2, "{v}: most steps solve");
+        let p = solved
+            .iter()
+            .map(|r| r.planned_power_max_w)
+            .fold(0.0, f64::max);
+        if v != Variant::CoMpc1 {
+            assert!(p <= 500.0 + 1e-6, "{v}: planned |p| = {p} W");
+            assert!(
+                out.metrics.power_constraint_active_fraction > 0.0,
+                "{v}: the bound binds somewhere"
+            );
+        }
+        peak.insert(v, p);
+    }
+    assert!(
+        peak[&Variant::CoMpc1] > 500.0,
+        "without the constraint the plan exceeds it: {peak:?}"
+    );
+}
+
+fn row(t: f64, pos_err: f64, power: f64) -> LogRow {
+    LogRow {
+        t,
+        state: [0.0; 12],
+        reference: [0.0; 12],
+        position_error_m: pos_err,
+        orientation_error_deg: 2.0 * pos_err,
+        linear_velocity_error_mps: 0.1,
+        angular_velocity_error_radps: 0.0,
+        command: [power / 10.0; 6],
+        thrust: [0.0; 6],
+        thruster_power_w: [power / 6.0; 6],
+        total_power_w: power,
+        system_power_w: 0.0,
+        planned_power_max_w: if t > 0.3 { 499.5 } else { 100.0 },
+        energy_wh: 0.0,
+        status: Some(StepStatus::Solved),
+        solver_status: "solved".into(),
+        iterations: (10.0 * t) as usize,
+        solve_time_us: 100.0 * (1.0 + t),
+        predicted_cost: 0.0,
+        bounds_relaxed: false,
+        source: None,
+    }
+}
+
+#[test]
+fn metrics_on_a_hand_made_log() {
+    // Errors 0, 1, 2, 3 → MAE 1.5; powers 10, 20, 30, 40 → peak 40, mean 25.
+    let rows: Vec<LogRow> = (0..4)
+        .map(|k| row(0.2 * k as f64, k as f64, 10.0 * (k + 1) as f64))
+        .collect();
+    let m = compute_metrics(
+        "test", 0.5, 90.0, &rows, 12.5, 12.0, 500.0, [1.0; 12], [0.0; 3],
+    );
+    assert_eq!(m.position_mae_m, 1.5);
+    assert_eq!(m.orientation_mae_deg, 3.0);
+    assert!((m.linear_velocity_mae_mps - 0.1).abs() < 1e-15);
+    assert_eq!(m.peak_power_w, 40.0);
+    assert_eq!(m.mean_power_w, 25.0);
+    assert_eq!(m.energy_wh, 12.5);
+    assert_eq!(
+        m.power_constraint_active_fraction, 0.5,
+        "two of four plans reach 499 W or more"
+    );
+    assert!((m.duration_s - 0.8).abs() < 1e-12);
+    assert!(
+        (m.solve_time_median_us - 130.0).abs() < 1e-9,
+        "{}",
+        m.solve_time_median_us
+    );
+    assert_eq!(
+        mean_absolute_error([-1.0, 1.0, -3.0].into_iter()),
+        5.0 / 3.0
+    );
+    assert!(mean_absolute_error(std::iter::empty()).is_nan());
+}
