@@ -19,6 +19,8 @@ enum Command {
     Trajectory(cli::trajectory::Args),
     /// Run the plant in closed loop with a controller (or passive, `--controller idle`).
     Simulate(cli::simulate::Args),
+    /// The study's experiment: 4 controllers × 3 currents, then tables, figures and a report.
+    Reproduce(cli::reproduce::Args),
     /// Benchmarks: `eompc bench solver` times the MPC solver on the CasADi baseline's closed loop.
     Bench(cli::bench::Args),
     /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
@@ -32,6 +34,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => cli::simulate::run(args),
         Command::Solve(args) => cli::solve::run(args),
         Command::Bench(args) => cli::bench::run(args),
+        Command::Reproduce(args) => cli::reproduce::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

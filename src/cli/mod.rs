@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod closed_loop;
 pub mod error;
+pub mod reproduce;
 pub mod simulate;
 pub mod solve;
 pub mod trajectory;
