@@ -7,6 +7,7 @@
 pub mod clip;
 pub mod error;
 pub mod figure;
+pub mod findings;
 pub mod font;
 pub mod key;
 pub mod line_chart;
