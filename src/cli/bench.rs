@@ -40,6 +40,9 @@ struct SolverArgs {
     /// Target lookahead in seconds.
     #[arg(long, default_value_t = 1.6)]
     lookahead: f64,
+    /// Real-time iteration: one Newton step per control instant (after a full first solve).
+    #[arg(long)]
+    rti: bool,
     /// Initial barrier parameter of warm starts (the solver's `mu_warm`).
     #[arg(long)]
     mu_warm: Option<f64>,
@@ -97,6 +100,7 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         opts.steps = a.steps;
         opts.lookahead = a.lookahead;
         opts.verbose_step = a.verbose_step;
+        opts.settings.real_time_iteration = a.rti;
         if let Some(mu) = a.mu_warm {
             opts.settings.mu_warm = mu;
             opts.settings

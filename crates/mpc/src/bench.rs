@@ -174,7 +174,7 @@ pub fn run(
             mpc.solver_mut().set_settings(st).map_err(MpcError::Setup)?;
         }
         let info = mpc.solve(warm);
-        let ok = info.status.is_success();
+        let ok = info.status.is_success() || info.status == ocp::Status::RealTimeStep;
         records.push(BenchStep {
             solve_us: info.timing.total * 1e6,
             derivatives_us: info.timing.derivatives * 1e6,

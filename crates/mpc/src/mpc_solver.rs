@@ -101,8 +101,21 @@ impl MpcSolver {
                 Start::Cold
             }
         };
+        // The real-time iteration needs a converged point to iterate from: a cold start is
+        // solved fully.
+        let rti = self.solver.settings().real_time_iteration;
+        if rti && start == Start::Cold {
+            let mut full = self.solver.settings().clone();
+            full.real_time_iteration = false;
+            let _ = self.solver.set_settings(full.clone());
+            let info = self.solver.solve(&self.nlp, start);
+            full.real_time_iteration = true;
+            let _ = self.solver.set_settings(full);
+            self.has_solution = info.status.is_success();
+            return info;
+        }
         let info = self.solver.solve(&self.nlp, start);
-        self.has_solution = info.status.is_success();
+        self.has_solution = info.status.is_success() || info.status == ocp::Status::RealTimeStep;
         info
     }
 

@@ -678,16 +678,22 @@ impl Solver {
             let (alpha_pr_max, alpha_du) = self.max_steps(tau);
 
             if self.settings.real_time_iteration {
+                // One full step; the residuals reported are those of the point it started from
+                // (the next control instant evaluates at the shifted point anyway). The
+                // objective is that of the new point.
                 self.take_step(alpha_pr_max, alpha_du);
                 let t = Instant::now();
-                let ok = self.eval_derivatives(problem, false).is_ok()
-                    && self.eval_hessian(problem).is_ok();
-                timing.derivatives += t.elapsed().as_secs_f64();
-                if !ok {
-                    return self.fail_info(Status::EvaluationError, iterations);
+                let mut objective = 0.0;
+                let lay = &self.layout;
+                for k in 0..=lay.horizon() {
+                    let (x, u) = (&self.cur.z[lay.zx(k)], &self.cur.z[lay.zu(k)]);
+                    match problem.cost(k, x, u, None) {
+                        Ok(c) if c.is_finite() => objective += c,
+                        _ => return self.fail_info(Status::EvaluationError, iterations),
+                    }
                 }
-                let errs = self.errors();
-                return self.finish(
+                timing.derivatives += t.elapsed().as_secs_f64();
+                let mut info = self.finish(
                     problem,
                     Status::RealTimeStep,
                     iterations,
@@ -695,6 +701,8 @@ impl Solver {
                     false,
                     regularizations,
                 );
+                info.objective = objective;
+                return info;
             }
 
             // Filter line search (with second-order corrections).

@@ -53,7 +53,9 @@ pub struct Finding {
 }
 
 fn find<'a>(runs: &[RunView<'a>], v: Variant, c: f64) -> Option<RunView<'a>> {
-    runs.iter().copied().find(|r| r.variant == v && (r.current_mps - c).abs() < 1e-9)
+    runs.iter()
+        .copied()
+        .find(|r| r.variant == v && (r.current_mps - c).abs() < 1e-9)
 }
 
 /// Energy saving of `v` relative to CO-MPC1 at current `c`, in percent.
@@ -65,7 +67,10 @@ pub fn saving_percent(runs: &[RunView<'_>], v: Variant, c: f64) -> Option<f64> {
 
 /// Position-MAE ratio of `v` to CO-MPC1 at current `c` (Eq. 37).
 pub fn position_ratio(runs: &[RunView<'_>], v: Variant, c: f64) -> Option<f64> {
-    Some(find(runs, v, c)?.metrics.position_mae_m / find(runs, Variant::CoMpc1, c)?.metrics.position_mae_m)
+    Some(
+        find(runs, v, c)?.metrics.position_mae_m
+            / find(runs, Variant::CoMpc1, c)?.metrics.position_mae_m,
+    )
 }
 
 fn currents(runs: &[RunView<'_>]) -> Vec<f64> {
@@ -89,9 +94,18 @@ pub fn findings(runs: &[RunView<'_>], hold_power_w: f64) -> Vec<Finding> {
     {
         let s: Vec<(f64, f64, f64)> = cs
             .iter()
-            .filter_map(|&c| Some((c, saving_percent(runs, Variant::EoMpc1, c)?, position_ratio(runs, Variant::EoMpc1, c)?)))
+            .filter_map(|&c| {
+                Some((
+                    c,
+                    saving_percent(runs, Variant::EoMpc1, c)?,
+                    position_ratio(runs, Variant::EoMpc1, c)?,
+                ))
+            })
             .collect();
-        let saves = s.iter().filter(|(_, sv, r)| *sv >= 3.0 && *r <= 1.01).count();
+        let saves = s
+            .iter()
+            .filter(|(_, sv, r)| *sv >= 3.0 && *r <= 1.01)
+            .count();
         let verdict = if !s.is_empty() && saves == s.len() {
             Verdict::Shown
         } else if saves > 0 {
@@ -129,13 +143,18 @@ pub fn findings(runs: &[RunView<'_>], hold_power_w: f64) -> Vec<Finding> {
         let mut n = 0;
         for &c in &cs {
             for v in [Variant::EoMpc2, Variant::EoMpc3] {
-                if let (Some(sv), Some(r), Some(s1)) =
-                    (saving_percent(runs, v, c), position_ratio(runs, v, c), saving_percent(runs, Variant::EoMpc1, c))
-                {
+                if let (Some(sv), Some(r), Some(s1)) = (
+                    saving_percent(runs, v, c),
+                    position_ratio(runs, v, c),
+                    saving_percent(runs, Variant::EoMpc1, c),
+                ) {
                     n += 1;
                     more += usize::from(sv > s1);
                     worse += usize::from(r > 1.05);
-                    lines.push(format!("{} at {c} m/s: saving {sv:+.2} %, position-MAE ratio {r:.2}", v.name()));
+                    lines.push(format!(
+                        "{} at {c} m/s: saving {sv:+.2} %, position-MAE ratio {r:.2}",
+                        v.name()
+                    ));
                 }
             }
         }
@@ -166,13 +185,20 @@ pub fn findings(runs: &[RunView<'_>], hold_power_w: f64) -> Vec<Finding> {
         let mut decreasing = 0;
         let mut n = 0;
         for v in [Variant::EoMpc1, Variant::EoMpc2, Variant::EoMpc3] {
-            let s: Vec<f64> = cs.iter().filter_map(|&c| saving_percent(runs, v, c)).collect();
+            let s: Vec<f64> = cs
+                .iter()
+                .filter_map(|&c| saving_percent(runs, v, c))
+                .collect();
             if s.len() == cs.len() && s.len() >= 2 {
                 n += 1;
                 if s.windows(2).all(|w| w[1] <= w[0] + 1e-9) {
                     decreasing += 1;
                 }
-                lines.push(format!("{}: {}", v.name(), list(s.iter().map(|x| format!("{x:+.2} %")))));
+                lines.push(format!(
+                    "{}: {}",
+                    v.name(),
+                    list(s.iter().map(|x| format!("{x:+.2} %")))
+                ));
             }
         }
         let verdict = if n > 0 && decreasing == n {
@@ -196,7 +222,10 @@ pub fn findings(runs: &[RunView<'_>], hold_power_w: f64) -> Vec<Finding> {
 
     // 4. Peak power ≈ 14 kW.
     {
-        let peaks: Vec<(Variant, f64, f64)> = runs.iter().map(|r| (r.variant, r.current_mps, r.metrics.peak_power_w)).collect();
+        let peaks: Vec<(Variant, f64, f64)> = runs
+            .iter()
+            .map(|r| (r.variant, r.current_mps, r.metrics.peak_power_w))
+            .collect();
         let max = peaks.iter().map(|p| p.2).fold(0.0, f64::max);
         let verdict = if (max - 14_000.0).abs() < 3_000.0 {
             Verdict::Shown
@@ -224,15 +253,25 @@ pub fn findings(runs: &[RunView<'_>], hold_power_w: f64) -> Vec<Finding> {
         let mut lines = Vec::new();
         let mut active = 0;
         let mut n = 0;
-        for r in runs.iter().filter(|r| matches!(r.variant, Variant::EoMpc1 | Variant::EoMpc3)) {
+        for r in runs
+            .iter()
+            .filter(|r| matches!(r.variant, Variant::EoMpc1 | Variant::EoMpc3))
+        {
             n += 1;
             let f = r.metrics.power_constraint_active_fraction;
             if f > 0.0 {
                 active += 1;
             }
             // Where: the reference's yaw rate and vertical speed when the bound binds.
-            let binding: Vec<&LogRow> = r.rows.iter().filter(|x| x.planned_power_max_w >= 499.0).collect();
-            let turning = binding.iter().filter(|x| x.reference[11].abs() > 0.05 || x.reference[8].abs() > 0.02).count();
+            let binding: Vec<&LogRow> = r
+                .rows
+                .iter()
+                .filter(|x| x.planned_power_max_w >= 499.0)
+                .collect();
+            let turning = binding
+                .iter()
+                .filter(|x| x.reference[11].abs() > 0.05 || x.reference[8].abs() > 0.02)
+                .count();
             lines.push(format!(
                 "{} at {} m/s: active in {:.1} % of the steps{}",
                 r.variant.name(),
@@ -241,7 +280,10 @@ pub fn findings(runs: &[RunView<'_>], hold_power_w: f64) -> Vec<Finding> {
                 if binding.is_empty() {
                     String::new()
                 } else {
-                    format!(", {:.0} % of them in turns or slopes", 100.0 * turning as f64 / binding.len() as f64)
+                    format!(
+                        ", {:.0} % of them in turns or slopes",
+                        100.0 * turning as f64 / binding.len() as f64
+                    )
                 }
             ));
         }
@@ -292,7 +334,13 @@ pub fn hold_power(params: &uuv::VehicleParams) -> Option<f64> {
 pub fn to_markdown(findings: &[Finding]) -> String {
     let mut s = String::new();
     for (i, f) in findings.iter().enumerate() {
-        s.push_str(&format!("{}. **{}** — *{}*. {}\n\n", i + 1, f.claim, f.verdict.label(), f.evidence));
+        s.push_str(&format!(
+            "{}. **{}** — *{}*. {}\n\n",
+            i + 1,
+            f.claim,
+            f.verdict.label(),
+            f.evidence
+        ));
     }
     s
 }
