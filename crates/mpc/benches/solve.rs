@@ -16,7 +16,11 @@ fn closed_loop_point(mpc: &mut MpcSolver, model: &Model, steps: usize) -> [f64; 
         let t = k as f64 * 0.2;
         mpc.nlp_mut().set_initial_state(&x);
         mpc.nlp_mut().set_constant_target(&arc_reference(t + 1.6));
-        let warm = if k == 0 { WarmStart::Cold } else { WarmStart::ShiftPrimalDual };
+        let warm = if k == 0 {
+            WarmStart::Cold
+        } else {
+            WarmStart::ShiftPrimalDual
+        };
         let info = mpc.solve(warm);
         assert!(info.status.is_success());
         x = uuv::interval(model, &x, &mpc.thrust(0), 0.2, 4);
@@ -27,22 +31,38 @@ fn closed_loop_point(mpc: &mut MpcSolver, model: &Model, steps: usize) -> [f64; 
 fn bench(c: &mut Criterion) {
     let params = VehicleParams::rexrov2().unwrap();
     let model = Model::controller(&params).unwrap();
-    for (name, hessian) in [("exact", HessianMode::Exact), ("gauss-newton", HessianMode::GaussNewton)] {
-        let settings = Settings { hessian, ..Settings::default() };
-        let mut mpc = MpcSolver::new(model.clone(), Formulation::paper(Variant::EoMpc1), settings).unwrap();
+    for (name, hessian) in [
+        ("exact", HessianMode::Exact),
+        ("gauss-newton", HessianMode::GaussNewton),
+    ] {
+        let settings = Settings {
+            hessian,
+            ..Settings::default()
+        };
+        let mut mpc =
+            MpcSolver::new(model.clone(), Formulation::paper(Variant::EoMpc1), settings).unwrap();
         // Step 100 of the closed loop, then re-solve that step from the same warm start.
         let x = closed_loop_point(&mut mpc, &model, 100);
         mpc.nlp_mut().set_initial_state(&x);
-        mpc.nlp_mut().set_constant_target(&arc_reference(100.0 * 0.2 + 1.6));
+        mpc.nlp_mut()
+            .set_constant_target(&arc_reference(100.0 * 0.2 + 1.6));
         let warm = mpc.solver().iterate().clone();
-        c.bench_function(&format!("EO-MPC1 warm-started solve ({name} Hessian)"), |b| {
-            b.iter(|| {
-                *mpc.solver_mut().iterate_mut() = warm.clone();
-                mpc.solve(WarmStart::ShiftPrimalDual)
-            })
-        });
+        c.bench_function(
+            &format!("EO-MPC1 warm-started solve ({name} Hessian)"),
+            |b| {
+                b.iter(|| {
+                    *mpc.solver_mut().iterate_mut() = warm.clone();
+                    mpc.solve(WarmStart::ShiftPrimalDual)
+                })
+            },
+        );
     }
-    let mut mpc = MpcSolver::new(model.clone(), Formulation::paper(Variant::EoMpc1), Settings::default()).unwrap();
+    let mut mpc = MpcSolver::new(
+        model.clone(),
+        Formulation::paper(Variant::EoMpc1),
+        Settings::default(),
+    )
+    .unwrap();
     let mut s = arc_reference(0.0);
     s[6..].iter_mut().for_each(|v| *v = 0.0);
     s[0] += 0.5;

@@ -230,3 +230,75 @@ fn solutions_match_ipopt() {
         iters_ipopt.last().unwrap()
     );
 }
+
+/// Dropping the dynamics' second derivatives (Gauss–Newton) changes the path, not the
+/// destination: on every fixture case of every variant (default configuration) both modes
+/// reach IPOPT's optimum, and each other's, with an independently checked KKT point.
+#[test]
+fn gauss_newton_and_exact_hessian_reach_the_same_kkt_point() {
+    let fx = fixture();
+    let model = model();
+    let mut slower = 0;
+    let mut n = 0;
+    for case in fx["cases"].as_array().unwrap() {
+        for vname in ["CO-MPC1", "EO-MPC1", "EO-MPC2", "EO-MPC3"] {
+            let sc = SolveCase {
+                variant: vname.parse().unwrap(),
+                config: CaseConfig::Default,
+                s_init: arr(&case["s_init"]),
+                s_target: arr(&case["s_target"]),
+                f_prev: arr(&case["f_prev"]),
+            };
+            let exact = solve_case(&model, &sc, Settings::default()).unwrap();
+            let gn = solve_case(
+                &model,
+                &sc,
+                Settings {
+                    hessian: ocp::HessianMode::GaussNewton,
+                    ..Settings::default()
+                },
+            )
+            .unwrap();
+            let label = format!("case {} {vname}", case["id"]);
+            assert_eq!(exact.status, Status::Solved, "{label}");
+            assert_eq!(gn.status, Status::Solved, "{label} (Gauss–Newton)");
+            assert!(
+                (exact.objective - gn.objective).abs() <= 1e-7 * exact.objective.abs(),
+                "{label}: {} vs {}",
+                exact.objective,
+                gn.objective
+            );
+            for i in 0..NU {
+                for k in 0..5 {
+                    assert!(
+                        (exact.u[i][k] - gn.u[i][k]).abs() <= 1e-2,
+                        "{label}: U[{i}][{k}]"
+                    );
+                }
+            }
+            let mut nlp = MpcNlp::new(model.clone(), sc.formulation()).unwrap();
+            nlp.set_initial_state(&sc.s_init);
+            nlp.set_constant_target(&sc.s_target);
+            let mut solver = Solver::new(
+                &nlp,
+                Settings {
+                    hessian: ocp::HessianMode::GaussNewton,
+                    ..Settings::default()
+                },
+            )
+            .unwrap();
+            cold_start(&nlp, &mut solver, &sc.s_init);
+            assert_eq!(solver.solve(&nlp, Start::Cold).status, Status::Solved);
+            let kkt = check_kkt(&nlp, &solver.kkt_point()).unwrap();
+            assert!(
+                kkt.primal <= 1e-6 && kkt.stationarity_relative <= 1e-6,
+                "{label}: {kkt:?}"
+            );
+            slower += usize::from(gn.iterations > exact.iterations);
+            n += 1;
+        }
+    }
+    eprintln!(
+        "Gauss–Newton needed more iterations than the exact Hessian in {slower} of {n} cases"
+    );
+}
