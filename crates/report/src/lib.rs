@@ -11,11 +11,18 @@ pub mod font;
 pub mod key;
 pub mod line_chart;
 pub mod palette;
+pub mod paper;
+pub mod quantity;
 pub mod reference_csv;
+pub mod reproduction;
 pub mod style;
+pub mod synthetic;
+pub mod tables;
 pub mod trajectory_figures;
 
 pub use error::{DrawError, ReportError};
 pub use figure::{save, Figure, FigureFiles};
 pub use line_chart::{LineChart, Series};
+pub use quantity::Quantity;
+pub use reproduction::{Reproduction, ReproductionError, RunData};
 pub use trajectory_figures::{TopView, TrajectoryDrawing, View3d};
