@@ -23,6 +23,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
     Solve(cli::solve::Args),
+    /// Analyses of the problem: `eompc analyze convexity` runs the convexity test of §4.1.
+    Analyze(cli::analyze::Args),
 }
 
 fn main() -> ExitCode {
@@ -32,6 +34,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => cli::simulate::run(args),
         Command::Solve(args) => cli::solve::run(args),
         Command::Bench(args) => cli::bench::run(args),
+        Command::Analyze(args) => cli::analyze::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

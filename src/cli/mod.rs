@@ -1,5 +1,6 @@
 //! One module per subcommand. Each exposes `Args` (clap) and `run(Args) -> Result<(), CliError>`.
 
+pub mod analyze;
 pub mod bench;
 pub mod closed_loop;
 pub mod error;

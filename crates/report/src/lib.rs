@@ -5,6 +5,7 @@
 #![deny(missing_docs)]
 
 pub mod clip;
+pub mod convexity;
 pub mod error;
 pub mod figure;
 pub mod font;
