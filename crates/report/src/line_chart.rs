@@ -4,6 +4,7 @@ use crate::error::DrawError;
 use crate::figure::{header, legend, Figure};
 use crate::palette;
 use crate::style;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -48,6 +49,48 @@ pub fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// A tick value with at most the decimals an axis spanning `span` needs (about ten ticks),
+/// without trailing zeros: "1500", "2.5", "0.05".
+pub fn tick_label(value: f64, span: f64) -> String {
+    let step = (span.abs() / 10.0).max(f64::MIN_POSITIVE);
+    let decimals = (-step.log10().floor()).clamp(0.0, 9.0) as usize;
+    let text = format!("{value:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    // no "-0"
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.to_string()
+    }
+}
+
+/// The grid, ticks and axis descriptions of a 2-D chart, in the shared style.
+pub fn draw_axes<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    x_label: &str,
+    y_label: &str,
+) -> Result<(), DrawError> {
+    let (x, y) = (chart.x_range(), chart.y_range());
+    let (x_span, y_span) = (x.end - x.start, y.end - y.start);
+    let x_tick = move |v: &f64| tick_label(*v, x_span);
+    let y_tick = move |v: &f64| tick_label(*v, y_span);
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .x_label_formatter(&x_tick)
+        .y_label_formatter(&y_tick)
+        .axis_desc_style(style::black(style::AXIS_PX))
+        .label_style(style::black(style::TICK_PX))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    Ok(())
+}
+
 impl Figure for LineChart {
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), DrawError> {
         let body = header(area, &self.title, &self.note)?;
@@ -59,14 +102,7 @@ impl Figure for LineChart {
             .x_label_area_size(55)
             .y_label_area_size(80)
             .build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
-            .x_desc(self.x_label.as_str())
-            .y_desc(self.y_label.as_str())
-            .axis_desc_style(style::black(style::AXIS_PX))
-            .label_style(style::black(style::TICK_PX))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
+        draw_axes(&mut chart, &self.x_label, &self.y_label)?;
         for (i, series) in self.series.iter().enumerate() {
             let color = palette::series(i);
             chart
@@ -83,5 +119,21 @@ impl Figure for LineChart {
             legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    #[test]
+    fn tick_labels_carry_the_decimals_the_axis_needs() {
+        assert_eq!(tick_label(1500.0, 3000.0), "1500");
+        assert_eq!(tick_label(0.2, 1.0), "0.2");
+        assert_eq!(tick_label(0.3, 4.0), "0.3");
+        assert_eq!(tick_label(-0.0001, 2.0), "0");
+        assert_eq!(tick_label(9.0, 9.3), "9");
+        assert_eq!(tick_label(12.505, 0.05), "12.505");
+        assert_eq!(tick_label(-1.5, 4.0), "-1.5");
     }
 }

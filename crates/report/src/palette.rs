@@ -22,8 +22,9 @@ pub fn series(index: usize) -> RGBColor {
 
 /// The net pen.
 pub const NET: RGBColor = RGBColor(60, 60, 60);
-/// The clearance the reference keeps from the net.
-pub const CLEARANCE: RGBColor = RGBColor(213, 94, 0);
+/// The clearance the reference keeps from the net (grey, so that it is never taken for a
+/// controller's line).
+pub const CLEARANCE: RGBColor = RGBColor(135, 135, 135);
 /// Bounds such as the MPC's position box.
 pub const BOUND: RGBColor = RGBColor(150, 150, 150);
 /// Start markers.

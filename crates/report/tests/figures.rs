@@ -1,20 +1,9 @@
 //! Figures are written as PNG and SVG of the same size, with their text in both.
 
+mod common;
+use common::{out_dir, png_size};
+
 use report::{save, LineChart, Series, TopView, TrajectoryDrawing, View3d};
-use std::path::PathBuf;
-
-fn out_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("report-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// Width and height from a PNG's IHDR chunk.
-fn png_size(bytes: &[u8]) -> (u32, u32) {
-    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
-    let be = |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
-    (be(16), be(20))
-}
 
 #[test]
 fn a_line_chart_has_its_title_axes_and_series_in_png_and_svg() {

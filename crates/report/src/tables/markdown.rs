@@ -7,10 +7,16 @@ use crate::quantity::Quantity;
 use crate::reproduction::current_label;
 use std::fmt::Write as _;
 
-/// "—" for a missing cell, else `value` with `decimals`.
+/// "—" for a missing cell, else `value` with `decimals` ("0.000", never "-0.000").
 fn cell(value: Option<f64>, decimals: usize) -> String {
     match value {
-        Some(v) if v.is_finite() => format!("{v:.decimals$}"),
+        Some(v) if v.is_finite() => {
+            let text = format!("{v:.decimals$}");
+            match text.strip_prefix('-') {
+                Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+                _ => text,
+            }
+        }
         _ => "—".into(),
     }
 }
@@ -125,4 +131,18 @@ fn missing_label(row: &TableRow) -> String {
         row.variant.name(),
         current_label(row.current_mps)
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cell;
+
+    #[test]
+    fn cells_round_and_never_show_a_negative_zero() {
+        assert_eq!(cell(Some(-0.00004), 3), "0.000");
+        assert_eq!(cell(Some(-0.0004), 3), "0.000");
+        assert_eq!(cell(Some(-0.0006), 3), "-0.001");
+        assert_eq!(cell(Some(f64::NAN), 1), "—");
+        assert_eq!(cell(None, 1), "—");
+    }
 }

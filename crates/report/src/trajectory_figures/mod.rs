@@ -1,6 +1,7 @@
 //! The reference trajectory seen from above (with the net and its clearance circle) and in 3-D
-//! (with the net wall), as in the paper's Figs. 8–9. A key beside the chart explains every
-//! symbol and numbers the landmarks of the route.
+//! (with the net wall), as in the paper's Figs. 8–9, optionally with the paths the vehicle
+//! actually took ([`Track`]s). A key beside the chart explains every symbol and numbers the
+//! landmarks of the route.
 
 mod top_view;
 mod view_3d;
@@ -13,6 +14,7 @@ use crate::key::{draw_numbered, KeyEntry, Symbol};
 use crate::palette;
 use crate::style;
 use plotters::coord::{CoordTranslate, Shift};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use trajectory::presets::Landmark;
 use trajectory::site::NetPen;
@@ -23,6 +25,19 @@ use trajectory::Trajectory;
 const SAMPLE_S: f64 = 0.25;
 /// Width of the key beside the chart, pixels.
 const KEY_WIDTH_PX: u32 = 430;
+
+/// A path the vehicle took, drawn over the reference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    /// Key text, e.g. the controller's name.
+    pub label: String,
+    /// Colour.
+    pub color: RGBColor,
+    /// Dashed (in the top view) rather than solid, to tell apart tracks that overlap.
+    pub dashed: bool,
+    /// Positions in time order, m.
+    pub points: Vec<Vec3>,
+}
 
 /// What both trajectory figures show.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +56,10 @@ pub struct TrajectoryDrawing {
     pub landmarks: Vec<Landmark>,
     /// The net pen.
     pub pen: NetPen,
+    /// Colour of the reference path.
+    pub path_color: RGBColor,
+    /// Actual paths drawn over the reference.
+    pub tracks: Vec<Track>,
 }
 
 impl TrajectoryDrawing {
@@ -64,7 +83,39 @@ impl TrajectoryDrawing {
             waypoints: trajectory.waypoints().points(),
             landmarks: vec![],
             pen: *pen,
+            path_color: palette::series(0),
+            tracks: vec![],
         }
+    }
+
+    /// The reference `path` (drawn black) and the `tracks` the vehicle took, next to `pen`;
+    /// no waypoints or landmarks.
+    pub fn tracking(
+        title: &str,
+        note: &str,
+        path: Vec<Vec3>,
+        tracks: Vec<Track>,
+        pen: &NetPen,
+    ) -> Self {
+        TrajectoryDrawing {
+            title: title.into(),
+            note: note.into(),
+            path_label: "reference".into(),
+            path,
+            waypoints: vec![],
+            landmarks: vec![],
+            pen: *pen,
+            path_color: BLACK,
+            tracks,
+        }
+    }
+
+    /// Every drawn position: the reference, the waypoints and the tracks.
+    fn extent(&self) -> impl Iterator<Item = &Vec3> + Clone {
+        self.path
+            .iter()
+            .chain(&self.waypoints)
+            .chain(self.tracks.iter().flat_map(|t| &t.points))
     }
 
     /// The same drawing with numbered landmarks, each moved onto the nearest sampled point
@@ -98,10 +149,7 @@ impl TrajectoryDrawing {
     /// Key rows for the path, its ends and the landmarks.
     fn path_key(&self) -> Vec<KeyEntry> {
         let mut rows = vec![
-            KeyEntry::new(
-                Symbol::Line(palette::series(0), 3),
-                self.path_label.as_str(),
-            ),
+            KeyEntry::new(Symbol::Line(self.path_color, 3), self.path_label.as_str()),
             KeyEntry::new(
                 Symbol::Ring(palette::START, 7),
                 format!("start {}", show(self.start())),
@@ -111,6 +159,14 @@ impl TrajectoryDrawing {
                 format!("end {}", show(self.end())),
             ),
         ];
+        for (i, track) in self.tracks.iter().enumerate() {
+            let symbol = if track.dashed {
+                Symbol::Dashed(track.color, 3)
+            } else {
+                Symbol::Line(track.color, 3)
+            };
+            rows.insert(1 + i, KeyEntry::new(symbol, track.label.as_str()));
+        }
         for (i, landmark) in self.landmarks.iter().enumerate() {
             rows.push(KeyEntry::new(
                 Symbol::Number(i + 1),
@@ -132,8 +188,7 @@ fn chart_and_key<DB: DrawingBackend>(
     body.split_horizontally(body.dim_in_pixel().0.saturating_sub(KEY_WIDTH_PX))
 }
 
-/// The path line, the start (open green circle), the end (red dot) and the numbered
-/// landmarks; `at` maps a world point to the chart's coordinates.
+/// The reference path's line; `at` maps a world point to the chart's coordinates.
 fn draw_path<DB, CT>(
     area: &DrawingArea<DB, CT>,
     d: &TrajectoryDrawing,
@@ -144,11 +199,60 @@ where
     CT: CoordTranslate,
     CT::From: Clone,
 {
-    let line = palette::series(0).stroke_width(style::LINE_WIDTH);
-    area.draw(&PathElement::new(
-        d.path.iter().map(|&p| at(p)).collect::<Vec<_>>(),
-        line,
-    ))?;
+    draw_line(area, &d.path, d.path_color, false, at)
+}
+
+/// The tracks over the reference, dashed where asked.
+fn draw_tracks<DB, CT>(
+    area: &DrawingArea<DB, CT>,
+    d: &TrajectoryDrawing,
+    at: impl Fn(Vec3) -> CT::From,
+) -> Result<(), DrawError>
+where
+    DB: DrawingBackend,
+    CT: CoordTranslate,
+    CT::From: Clone,
+{
+    for track in &d.tracks {
+        draw_line(area, &track.points, track.color, track.dashed, &at)?;
+    }
+    Ok(())
+}
+
+fn draw_line<DB, CT>(
+    area: &DrawingArea<DB, CT>,
+    points: &[Vec3],
+    color: RGBColor,
+    dashed: bool,
+    at: impl Fn(Vec3) -> CT::From,
+) -> Result<(), DrawError>
+where
+    DB: DrawingBackend,
+    CT: CoordTranslate,
+    CT::From: Clone,
+{
+    let line = color.stroke_width(style::LINE_WIDTH);
+    let points: Vec<CT::From> = points.iter().map(|&p| at(p)).collect();
+    if dashed {
+        area.draw(&DashedPathElement::new(points, 9, 6, line))?;
+    } else {
+        area.draw(&PathElement::new(points, line))?;
+    }
+    Ok(())
+}
+
+/// The start (open green circle), the end (red dot) and the numbered landmarks, drawn last so
+/// that no line hides them.
+fn draw_marks<DB, CT>(
+    area: &DrawingArea<DB, CT>,
+    d: &TrajectoryDrawing,
+    at: impl Fn(Vec3) -> CT::From,
+) -> Result<(), DrawError>
+where
+    DB: DrawingBackend,
+    CT: CoordTranslate,
+    CT::From: Clone,
+{
     area.draw(&Circle::new(
         at(d.start()),
         10,

@@ -1,12 +1,12 @@
 //! The trajectory from above, zoomed on the path with equal scales, the net and the clearance
 //! circle where they pass, arrows for the direction of travel, and an overview of the pen.
 
-use super::{chart_and_key, draw_path, TrajectoryDrawing};
+use super::{chart_and_key, draw_marks, draw_path, draw_tracks, TrajectoryDrawing};
 use crate::clip::clip_polyline;
 use crate::error::DrawError;
 use crate::figure::{header, Figure};
 use crate::key::{draw_key, KeyEntry, Symbol};
-use crate::line_chart::padded_range;
+use crate::line_chart::{draw_axes, padded_range};
 use crate::palette;
 use crate::style;
 use plotters::coord::types::RangedCoordf64;
@@ -112,7 +112,7 @@ fn draw_arrows<DB: DrawingBackend>(
             let triangle = vec![corner(7.0, 0.0), corner(-5.0, 6.0), corner(-5.0, -6.0)];
             arrows.push(
                 EmptyElement::at((w[1][0], w[1][1]))
-                    + Polygon::new(triangle, palette::series(0).filled()),
+                    + Polygon::new(triangle, d.path_color.filled()),
             );
         }
     }
@@ -129,22 +129,15 @@ impl Figure for TopView {
         let d = &self.0;
         let body = header(area, &d.title, &d.note)?;
         let (chart_area, key_area) = chart_and_key(&body);
-        let xs = || d.path.iter().chain(&d.waypoints).map(|p| p[0]);
-        let ys = || d.path.iter().chain(&d.waypoints).map(|p| p[1]);
+        let xs = || d.extent().map(|p| p[0]);
+        let ys = || d.extent().map(|p| p[1]);
         let (x, y) = (padded_range(xs()), padded_range(ys()));
         let mut chart = equal_chart(
             &chart_area,
             ((x.0 - 2.0, x.1 + 2.0), (y.0 - 2.0, y.1 + 2.0)),
             (55, 70),
         )?;
-        chart
-            .configure_mesh()
-            .x_desc("x [m]")
-            .y_desc("y [m]")
-            .axis_desc_style(style::black(style::AXIS_PX))
-            .label_style(style::black(style::TICK_PX))
-            .light_line_style(RGBColor(238, 238, 238))
-            .draw()?;
+        draw_axes(&mut chart, "x [m]", "y [m]")?;
         draw_pen(&mut chart, d, (3, 2))?;
         chart.draw_series(
             d.waypoints
@@ -153,6 +146,8 @@ impl Figure for TopView {
         )?;
         draw_arrows(&mut chart, d)?;
         draw_path(chart.plotting_area(), d, |p| (p[0], p[1]))?;
+        draw_tracks(chart.plotting_area(), d, |p| (p[0], p[1]))?;
+        draw_marks(chart.plotting_area(), d, |p| (p[0], p[1]))?;
 
         let mut key = vec![
             KeyEntry::new(
@@ -170,8 +165,11 @@ impl Figure for TopView {
                 Symbol::Dot(palette::WAYPOINT, 3),
                 format!("waypoints ({})", d.waypoints.len()),
             ),
-            KeyEntry::new(Symbol::Arrow(palette::series(0)), "direction of travel"),
+            KeyEntry::new(Symbol::Arrow(d.path_color), "direction of travel"),
         ];
+        if d.waypoints.is_empty() {
+            key.remove(2);
+        }
         key.splice(2..2, d.path_key());
         let used = draw_key(&key_area, &key)?;
         let zoom = (chart.x_range(), chart.y_range());
@@ -209,7 +207,7 @@ fn draw_overview<DB: DrawingBackend>(
     draw_pen(&mut chart, d, (2, 1))?;
     chart.draw_series(LineSeries::new(
         d.path.iter().map(|p| (p[0], p[1])),
-        palette::series(0).stroke_width(2),
+        d.path_color.stroke_width(2),
     ))?;
     chart.draw_series(std::iter::once(Rectangle::new(
         [(zoom_x.0, zoom_y.0), (zoom_x.1, zoom_y.1)],

@@ -1,12 +1,12 @@
 //! The trajectory in 3-D, z up, with the part of the net wall near it and the path's shadow
 //! on the floor of the view.
 
-use super::{chart_and_key, draw_path, TrajectoryDrawing};
+use super::{chart_and_key, draw_marks, draw_path, draw_tracks, TrajectoryDrawing};
 use crate::error::DrawError;
 use crate::figure::{header, Figure};
 use crate::key::{draw_key, KeyEntry, Symbol};
 use crate::line_chart::padded_range;
-use crate::palette;
+
 use crate::style;
 use plotters::coord::ranged3d::Cartesian3d;
 use plotters::coord::types::RangedCoordf64;
@@ -32,14 +32,15 @@ impl Figure for View3d {
         let d = &self.0;
         let body = header(area, &d.title, &d.note)?;
         let (chart_area, key_area) = chart_and_key(&body);
-        let (x0, x1) = padded_range(d.path.iter().map(|p| p[0]));
-        let (y0, y1) = padded_range(d.path.iter().map(|p| p[1]));
-        let z0 = padded_range(d.path.iter().map(|p| p[2])).0.floor();
+        let (x0, x1) = padded_range(d.extent().map(|p| p[0]));
+        let (y0, y1) = padded_range(d.extent().map(|p| p[1]));
+        let (z0, z1) = padded_range(d.extent().map(|p| p[2]));
+        let (z0, z1) = (z0.floor(), z1.max(0.0));
         let (x0, x1, y0, y1) = (x0 - 2.0, x1 + 2.0, y0 - 2.0, y1 + 2.0);
         // plotters' 3-D y axis is the vertical one: chart coordinates are (x, z, y).
         let mut chart = ChartBuilder::on(&chart_area)
             .margin(style::MARGIN_PX)
-            .build_cartesian_3d(x0..x1, z0..0.0, y0..y1)?;
+            .build_cartesian_3d(x0..x1, z0..z1, y0..y1)?;
         chart.with_projection(|mut p| {
             p.yaw = 0.6;
             p.pitch = 0.3;
@@ -68,19 +69,21 @@ impl Figure for View3d {
             ),
         ])?;
         draw_net_wall(&mut chart, d, (x0, x1, y0, y1), z0)?;
-        let shadow = palette::series(0).mix(0.45).stroke_width(1);
+        let shadow = faded(d.path_color).stroke_width(2);
         chart.draw_series(LineSeries::new(
             d.path.iter().map(|p| (p[0], z0, p[1])),
             shadow,
         ))?;
         draw_path(chart.plotting_area(), d, |p| (p[0], p[2], p[1]))?;
+        draw_tracks(chart.plotting_area(), d, |p| (p[0], p[2], p[1]))?;
+        draw_marks(chart.plotting_area(), d, |p| (p[0], p[2], p[1]))?;
 
         let mut key = d.path_key();
         key.insert(
             1,
             KeyEntry::new(
-                Symbol::Line(RGBColor(180, 205, 230), 2),
-                format!("path seen from above, at z = {z0} m"),
+                Symbol::Line(faded(d.path_color), 2),
+                format!("{} seen from above, at z = {z0} m", d.path_label),
             ),
         );
         key.push(KeyEntry::new(
@@ -97,6 +100,12 @@ impl Figure for View3d {
         draw_key(&key_area, &key)?;
         Ok(())
     }
+}
+
+/// `color` 45 % over white, as an opaque colour (for the key as well as the chart).
+fn faded(color: RGBColor) -> RGBColor {
+    let mix = |c: u8| (0.45 * c as f64 + 0.55 * 255.0).round() as u8;
+    RGBColor(mix(color.0), mix(color.1), mix(color.2))
 }
 
 /// The net wall inside the view: vertical lines every 3° and rings every 2 m of depth.
