@@ -1,6 +1,11 @@
 //! Figures and reports. Every figure is drawn once per backend and written as PNG and SVG of
 //! the same content; text uses an embedded DejaVu Sans through plotters' pure-Rust `ab_glyph`
 //! path (no fontconfig or freetype on the machine).
+//!
+//! The study's reproduction: collect the runs in a [`Reproduction`] (one [`RunData`] per
+//! controller and current), then [`tables::write_tables`] (Tables 3–7, ours beside
+//! [`paper`]'s, Markdown and CSV), [`figures::write_figures`] (Figs. 5–18, PNG and SVG) and
+//! [`convexity::convexity_test`] (§4.1).
 
 #![deny(missing_docs)]
 
@@ -8,6 +13,7 @@ pub mod clip;
 pub mod convexity;
 pub mod error;
 pub mod figure;
+pub mod figures;
 pub mod font;
 pub mod key;
 pub mod line_chart;

@@ -24,9 +24,9 @@ pub struct LineChart {
     pub title: String,
     /// Note under the title (may be empty).
     pub note: String,
-    /// x axis description with unit, e.g. "time [s]".
+    /// x axis description with unit, e.g. `time [s]`.
     pub x_label: String,
-    /// y axis description with unit, e.g. "‖e_η₁‖ [m]".
+    /// y axis description with unit, e.g. `‖e_η₁‖ [m]`.
     pub y_label: String,
     /// The series.
     pub series: Vec<Series>,
