@@ -25,6 +25,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
     Solve(cli::solve::Args),
+    /// Analyses of the problem: `eompc analyze convexity` runs the convexity test of §4.1.
+    Analyze(cli::analyze::Args),
 }
 
 fn main() -> ExitCode {
@@ -35,6 +37,7 @@ fn main() -> ExitCode {
         Command::Solve(args) => cli::solve::run(args),
         Command::Bench(args) => cli::bench::run(args),
         Command::Reproduce(args) => cli::reproduce::run(args),
+        Command::Analyze(args) => cli::analyze::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
