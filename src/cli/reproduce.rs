@@ -195,10 +195,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
         &args.out.join("summary.json"),
         &(serde_json::to_string_pretty(&summary).map_err(|e| CliError(e.to_string()))? + "\n"),
     )?;
+    let report_path = write_report(&args, &runs, &params, &configs, &traj, wall, jobs)?;
     println!(
         "{} runs in {wall:.1} s wall time ({jobs} jobs) → {}",
         runs.len(),
-        args.out.display()
+        report_path.display()
     );
     for r in &runs {
         let m = &r.output.metrics;
@@ -216,6 +217,142 @@ pub fn run(args: Args) -> Result<(), CliError> {
         );
     }
     Ok(())
+}
+
+/// Tables, figures, the convexity test, the findings and `report.md`.
+fn write_report(
+    args: &Args,
+    runs: &[Run],
+    params: &uuv::VehicleParams,
+    configs: &[(Variant, mpc::ControllerConfig)],
+    traj: &trajectory::Trajectory,
+    wall: f64,
+    jobs: usize,
+) -> Result<PathBuf, CliError> {
+    use report::findings::{findings, hold_power, RunView};
+    let err = |e: &dyn std::fmt::Display| CliError(e.to_string());
+    let views: Vec<RunView> = runs
+        .iter()
+        .map(|r| RunView {
+            variant: r.variant,
+            current_mps: r.current_mps,
+            metrics: &r.output.metrics,
+            rows: &r.output.rows,
+        })
+        .collect();
+    let found = findings(&views, hold_power(params).unwrap_or(f64::NAN));
+    let data: Vec<report::RunData> = runs
+        .iter()
+        .map(|r| report::RunData::new(r.variant, r.current_mps, r.output.clone()))
+        .collect();
+    let site = trajectory::Site::blue_endeavour().map_err(|e| err(&e))?;
+    let repro = report::Reproduction::new(
+        data,
+        site.net_pen,
+        report::reproduction::BLUE_ENDEAVOUR_NOTE,
+    )
+    .map_err(|e| err(&e))?;
+    let tables =
+        report::tables::write_tables(&repro, &args.out.join("tables")).map_err(|e| err(&e))?;
+    let power_bound = configs
+        .first()
+        .map_or(500.0, |(_, c)| c.constraints.power_max);
+    let options = report::figures::FigureOptions {
+        power_bound_w: power_bound,
+    };
+    let figures =
+        report::figures::write_figures(&repro, params, &args.out.join("figures"), &options)
+            .map_err(|e| err(&e))?;
+    let model = uuv::Model::controller(params).map_err(|e| err(&e))?;
+    let convexity = report::convexity::convexity_test(&model.allocation()).map_err(|e| err(&e))?;
+    write_atomically(&args.out.join("convexity.md"), &convexity.markdown())?;
+    write_atomically(
+        &args.out.join("convexity.json"),
+        &(serde_json::to_string_pretty(&convexity).map_err(|e| err(&e))? + "\n"),
+    )?;
+    write_atomically(
+        &args.out.join("findings.json"),
+        &(serde_json::to_string_pretty(&found).map_err(|e| err(&e))? + "\n"),
+    )?;
+    let summary = traj.summary();
+    let c0 = &configs[0].1;
+    // The configuration files' spelling of an option, e.g. "gauss-newton".
+    fn name<T: serde::Serialize>(v: &T) -> String {
+        serde_json::to_value(v)
+            .ok()
+            .and_then(|j| j.as_str().map(str::to_string))
+            .unwrap_or_default()
+    }
+    let names = configs
+        .iter()
+        .map(|(v, _)| v.name())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let overrides = if args.set.is_empty() {
+        "none".to_string()
+    } else {
+        args.set
+            .iter()
+            .map(|s| format!("`{s}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let currents = args
+        .currents
+        .iter()
+        .map(|c| format!("{c}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let setup = format!(
+        "- Vehicle: RexROV 2 (`configs/vehicles/rexrov2.toml`). Controller model: diagonal added mass, \
+         no current, |·| smoothed with ε = 1e-6. Plant: full 6×6 added mass, current through the relative \
+         velocity, rotor lag τ = 0.05 s, thrust saturated at ±1540 N, RK4 at 2 ms, Gazebo's partial \
+         submersion; no sensor noise.\n\
+         - Trajectory: `{}` — **our reconstruction** of the Blue Endeavour path (the paper's 88 waypoints \
+         are not public): {} waypoints, {:.1} m, {:.1} s, at most {:.3} m/s.\n\
+         - Controllers: {names} with the paper's values (`configs/controllers/*.toml`): N_p = {}, N_c = {}, \
+         Δt = {} s with {} RK4 substeps, Q, R as §6.3, γ₁ = {}, γ₂ = {}, γ₃ = {}, |f| ≤ {} N, |pos| ≤ {} m, \
+         p ∈ [{}, {}] W for EO-MPC1/3; terminal constraint `{}`.\n\
+         - Options the paper leaves open: target = reference at t + {} s (0 is the paper), `{}` target \
+         over the horizon, Δf_T(0) against `{}` (the paper: zero); `{}` Hessian, tolerance {:e}; warm start \
+         `{}`; no computation delay.\n\
+         - Overrides: {overrides}.\n\
+         - Currents: {currents} m/s along +y. Energy in Table 7 is Eq. 35 with the commanded thrust held \
+         over each 0.2 s, as the paper; the plant's energy from the actual (lagged) thrust is listed at the end.",
+        args.trajectory,
+        summary.waypoints,
+        summary.length_m,
+        summary.duration_s,
+        summary.max_speed_mps,
+        c0.horizon.prediction,
+        c0.horizon.control,
+        c0.interval(),
+        c0.horizon.substeps,
+        c0.weights.gamma1,
+        c0.weights.gamma2,
+        c0.weights.gamma3,
+        c0.constraints.thrust_bound,
+        c0.constraints.position_bound,
+        c0.constraints.power_min,
+        c0.constraints.power_max,
+        name(&c0.constraints.terminal),
+        c0.reference.lookahead_s,
+        name(&c0.reference.mode),
+        name(&c0.reference.rate_reference),
+        name(&c0.solver.hessian),
+        c0.solver.tol,
+        name(&c0.solver.warm_start),
+    );
+    let context = report::reproduction_report::ReportContext {
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        setup_markdown: setup,
+        wall_s: wall,
+        jobs,
+    };
+    report::reproduction_report::write_report(
+        &args.out, &repro, &tables, &figures, &convexity, &found, &context,
+    )
+    .map_err(|e| err(&e))
 }
 
 /// Write a file through a temporary name, renamed into place.

@@ -58,10 +58,11 @@ fn find<'a>(runs: &[RunView<'a>], v: Variant, c: f64) -> Option<RunView<'a>> {
         .find(|r| r.variant == v && (r.current_mps - c).abs() < 1e-9)
 }
 
-/// Energy saving of `v` relative to CO-MPC1 at current `c`, in percent.
+/// Energy saving of `v` relative to CO-MPC1 at current `c`, in percent (Eq. 35 with the
+/// commanded thrust, as Table 7).
 pub fn saving_percent(runs: &[RunView<'_>], v: Variant, c: f64) -> Option<f64> {
-    let e = find(runs, v, c)?.metrics.energy_wh;
-    let e0 = find(runs, Variant::CoMpc1, c)?.metrics.energy_wh;
+    let e = find(runs, v, c)?.metrics.energy_command_wh;
+    let e0 = find(runs, Variant::CoMpc1, c)?.metrics.energy_command_wh;
     Some((1.0 - e / e0) * 100.0)
 }
 

@@ -24,6 +24,7 @@ pub mod paper;
 pub mod quantity;
 pub mod reference_csv;
 pub mod reproduction;
+pub mod reproduction_report;
 pub mod series;
 pub mod style;
 pub mod synthetic;
