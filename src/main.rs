@@ -23,6 +23,10 @@ enum Command {
     Bench(cli::bench::Args),
     /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
     Solve(cli::solve::Args),
+    /// The controller as a real-time ROS 2 node (pose_gt in, thrusters/id_<i>/input out).
+    Node(cli::node::Args),
+    /// The plant as a ROS 2 node (publishes pose_gt, takes the thruster inputs).
+    SimNode(cli::sim_node::Args),
 }
 
 fn main() -> ExitCode {
@@ -32,6 +36,8 @@ fn main() -> ExitCode {
         Command::Simulate(args) => cli::simulate::run(args),
         Command::Solve(args) => cli::solve::run(args),
         Command::Bench(args) => cli::bench::run(args),
+        Command::Node(args) => cli::node::run(args),
+        Command::SimNode(args) => cli::sim_node::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,6 +2,8 @@
 
 pub mod bench;
 pub mod error;
+pub mod node;
+pub mod sim_node;
 pub mod simulate;
 pub mod solve;
 pub mod trajectory;

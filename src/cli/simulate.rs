@@ -70,7 +70,7 @@ fn number(s: &str) -> Result<f64, String> {
         .map_err(|_| format!("'{s}' is not a number"))
 }
 
-fn finite(s: &str) -> Result<f64, String> {
+pub(crate) fn finite(s: &str) -> Result<f64, String> {
     let v = number(s)?;
     if v.is_finite() {
         Ok(v)
@@ -79,7 +79,7 @@ fn finite(s: &str) -> Result<f64, String> {
     }
 }
 
-fn non_negative(s: &str) -> Result<f64, String> {
+pub(crate) fn non_negative(s: &str) -> Result<f64, String> {
     let v = finite(s)?;
     if v >= 0.0 {
         Ok(v)
@@ -88,7 +88,7 @@ fn non_negative(s: &str) -> Result<f64, String> {
     }
 }
 
-fn positive(s: &str) -> Result<f64, String> {
+pub(crate) fn positive(s: &str) -> Result<f64, String> {
     let v = finite(s)?;
     if v > 0.0 {
         Ok(v)
@@ -97,7 +97,7 @@ fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
-fn position(s: &str) -> Result<[f64; 3], String> {
+pub(crate) fn position(s: &str) -> Result<[f64; 3], String> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != 3 {
         return Err(format!(
