@@ -26,6 +26,9 @@ pub mod state_gate;
 pub mod timing;
 pub mod topics;
 
+/// The message types (re-exported for the node's users and tests).
+pub use rosmsg;
+
 pub use config::{ConfigError, NodeConfig, StampCheck, StartOn};
 pub use control::{ControlLaw, StandIn, StandInGains, ThrustCommand};
 pub use error::NodeError;

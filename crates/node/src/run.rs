@@ -41,7 +41,7 @@ pub struct RunSummary {
     pub missed_deadlines: u64,
     /// Woke − deadline.
     pub jitter: Percentiles,
-    /// Command published − receive time of the state it used.
+    /// Command published − receive time of the state it used (first use of each state).
     pub latency: Percentiles,
     /// Command published − woke (read inputs, solve, publish).
     pub compute: Percentiles,
@@ -197,8 +197,9 @@ pub fn run_controller(
         let stamp = Time::now();
         outputs.publish_command(stamp, &result);
         let published = Instant::now();
+        // State in → command out: for the first command computed from each state.
         let latency_us = match (&result.condition, result.state) {
-            (Condition::Tracking, Some(s)) => {
+            (Condition::Tracking, Some(s)) if inputs.state_is_new => {
                 published
                     .saturating_duration_since(s.received)
                     .as_secs_f64()
