@@ -1,21 +1,23 @@
 #!/usr/bin/env bash
-# Create the Python environment of the ROS 2 interoperability test: a venv in target/pyenv
-# with Eclipse Cyclone DDS from PyPI (its wheel bundles the C library, so no ROS and no
-# system package is needed). Idempotent: an existing, working environment is kept.
+# Create the Python environment of the ROS 2 interoperability tests: a venv in target/pyenv
+# with Eclipse Cyclone DDS (its wheel bundles the C library, so no ROS and no system package
+# is needed) and the MCAP project's reader with its ROS 2 decoder. Idempotent.
 #
-#   scripts/setup-python.sh            # then: EOMPC_REQUIRE_INTEROP=1 cargo test --release --test node_interop
+#   scripts/setup-python.sh && EOMPC_REQUIRE_INTEROP=1 cargo test --release --test node_interop --test node_mcap
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON="${PYTHON:-python3}"
 ENV_DIR="target/pyenv"
-# The version the peer was written and checked against; override with CYCLONEDDS_VERSION.
-CYCLONEDDS_VERSION="${CYCLONEDDS_VERSION:-11.0.1}"
+# The versions the tests were written and checked against.
+PACKAGES=("cyclonedds==${CYCLONEDDS_VERSION:-11.0.1}" "mcap==1.6.0" "mcap-ros2-support==0.6.0")
+CHECK="import cyclonedds.domain, mcap.reader, mcap_ros2.decoder"
 
-if [ -x "$ENV_DIR/bin/python" ] && "$ENV_DIR/bin/python" -c "import cyclonedds.domain" 2>/dev/null; then
-    echo "setup-python: $ENV_DIR already has cyclonedds $("$ENV_DIR/bin/python" -c 'import importlib.metadata as m; print(m.version("cyclonedds"))')"
+if [ -x "$ENV_DIR/bin/python" ] && "$ENV_DIR/bin/python" -c "$CHECK" 2>/dev/null; then
+    echo "setup-python: $ENV_DIR is ready"
     exit 0
 fi
 mkdir -p target
 "$PYTHON" -m venv "$ENV_DIR"
-"$ENV_DIR/bin/python" -m pip install --quiet --disable-pip-version-check "cyclonedds==$CYCLONEDDS_VERSION"
-"$ENV_DIR/bin/python" -c "import cyclonedds.domain, cyclonedds.idl; print('setup-python: cyclonedds', __import__('importlib.metadata').metadata.version('cyclonedds'), 'in $ENV_DIR')"
+"$ENV_DIR/bin/python" -m pip install --quiet --disable-pip-version-check "${PACKAGES[@]}"
+"$ENV_DIR/bin/python" -c "$CHECK"
+echo "setup-python: installed ${PACKAGES[*]} in $ENV_DIR"

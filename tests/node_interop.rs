@@ -13,31 +13,14 @@
 use node::rosmsg::unwrap_near;
 use node::{StandIn, StandInGains};
 use serde_json::Value;
-use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
+
+#[path = "interop/python.rs"]
+mod python;
+use python::{python_with, root};
 use std::time::{Duration, Instant};
 
 const RATE_HZ: f64 = 10.0;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// The venv's Python if it can import cyclonedds.
-fn python() -> Option<PathBuf> {
-    let py = root().join("target/pyenv/bin/python");
-    let ok = Command::new(&py)
-        .args(["-c", "import cyclonedds.domain"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .is_ok_and(|s| s.success());
-    ok.then_some(py)
-}
-
-fn interop_required() -> bool {
-    std::env::var("EOMPC_REQUIRE_INTEROP").is_ok_and(|v| !v.is_empty() && v != "0")
-}
 
 fn wait_with_timeout(child: &mut Child, limit: Duration, what: &str) -> std::process::ExitStatus {
     let start = Instant::now();
@@ -76,13 +59,7 @@ fn state_of(v: &Value) -> [f64; 12] {
 
 #[test]
 fn node_interoperates_with_cyclone_dds() {
-    let Some(py) = python() else {
-        let msg = "node_interop: SKIPPED — no Python with cyclonedds in target/pyenv; \
-                   run scripts/setup-python.sh (CI sets EOMPC_REQUIRE_INTEROP=1 so it cannot skip)";
-        if interop_required() {
-            panic!("{msg}");
-        }
-        eprintln!("\n*** {msg} ***\n");
+    let Some(py) = python_with("node_interop", &["cyclonedds.domain"]) else {
         return;
     };
     let domain = 100 + (std::process::id() % 100) as u16;

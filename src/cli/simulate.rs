@@ -62,6 +62,9 @@ pub struct Args {
     /// Full buoyancy even at the surface (no partial submersion).
     #[arg(long)]
     pub no_partial_submersion: bool,
+    /// Also record the run as MCAP (ROS 2 messages: opens in Foxglove and `ros2 bag`).
+    #[arg(long, value_name = "FILE")]
+    pub mcap: Option<PathBuf>,
 }
 
 fn number(s: &str) -> Result<f64, String> {
@@ -163,6 +166,35 @@ fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
     std::fs::rename(&tmp, path).map_err(|e| CliError::context(path.display(), e))
 }
 
+/// The `--mcap` recording: the measured state and the thrust command of each log row.
+struct McapLog(sim::record::McapRecorder, PathBuf);
+
+impl McapLog {
+    fn create(path: &Path) -> Result<McapLog, CliError> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| CliError::context(dir.display(), e))?;
+        }
+        let rec =
+            sim::record::McapRecorder::create(path).map_err(|e| CliError::context("--mcap", e))?;
+        Ok(McapLog(rec, path.to_path_buf()))
+    }
+
+    fn row(&mut self, plant: &Plant, thrust: &[f64; 6]) -> Result<(), CliError> {
+        let t = plant.time();
+        self.0
+            .record_odometry(t, &plant.state())
+            .and_then(|_| self.0.record_thrust(t, thrust))
+            .map_err(|e| CliError::context("--mcap", e))
+    }
+
+    fn finish(self) -> Result<(), CliError> {
+        self.0
+            .finish()
+            .map_err(|e| CliError::context(self.1.display(), e))?;
+        Ok(())
+    }
+}
+
 /// Run `eompc simulate`.
 pub fn run(args: Args) -> Result<(), CliError> {
     let params = match &args.vehicle {
@@ -188,6 +220,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let mut rows = 1;
     let (mut max_roll, mut max_pitch, mut highest_z) = (0.0f64, 0.0f64, args.start[2]);
     let mut flags = sim::plant::thrusters::CommandFlags::default();
+    let mut mcap = match &args.mcap {
+        Some(path) => Some(McapLog::create(path)?),
+        None => None,
+    };
+    if let Some(m) = &mut mcap {
+        m.row(&plant, &[0.0; 6])?;
+    }
     let log_dt = 1.0 / args.log_rate;
     let total_rows = (args.duration / log_dt - 1e-9).ceil().max(1.0) as u64;
     for k in 1..=total_rows {
@@ -205,6 +244,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
         highest_z = highest_z.max(s[2]);
         csv_row(&mut log, &plant);
         rows += 1;
+        if let Some(m) = &mut mcap {
+            m.row(&plant, &thrust)?;
+        }
+    }
+    if let Some(m) = mcap {
+        m.finish()?;
     }
 
     let metrics = Metrics {

@@ -2,3 +2,4 @@
 
 pub mod current;
 pub mod plant;
+pub mod record;
