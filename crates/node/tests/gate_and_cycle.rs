@@ -87,8 +87,10 @@ fn gate_refuses_by_reason_and_counts() {
 
 #[test]
 fn monotonic_and_off_stamp_checks() {
-    let mut config = NodeConfig::default();
-    config.stamp_check = StampCheck::Monotonic;
+    let mut config = NodeConfig {
+        stamp_check: StampCheck::Monotonic,
+        ..NodeConfig::default()
+    };
     let mut gate = StateGate::new(&config);
     let t = Instant::now();
     let s = [0.0; 12];
