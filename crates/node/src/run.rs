@@ -157,6 +157,19 @@ pub fn run_controller(
         config.namespace.trim_start_matches('/'),
         config.node_name
     );
+    let diagnostics = |cycle, stamp, result: &_, target_kind, inputs: &_, timing| {
+        cycle_diagnostics(&CycleReport {
+            name: &name,
+            hardware_id: &config.namespace,
+            cycle,
+            stamp,
+            result,
+            target_kind,
+            inputs,
+            timing,
+            timeout_s: config.state_timeout_s,
+        })
+    };
 
     let period = Duration::from_secs_f64(config.period_s());
     let started = Instant::now();
@@ -223,17 +236,14 @@ pub fn run_controller(
             stats.tracking += 1;
         }
         outputs.publish_reference(stamp, &result.target);
-        outputs.publish_diagnostics(cycle_diagnostics(&CycleReport {
-            name: &name,
-            hardware_id: &config.namespace,
-            cycle: stats.cycles,
+        outputs.publish_diagnostics(diagnostics(
+            stats.cycles,
             stamp,
-            result: &result,
-            target_kind: kind,
-            inputs: &inputs,
+            &result,
+            kind,
+            &inputs,
             timing,
-            timeout_s: config.state_timeout_s,
-        }));
+        ));
         stats.cycles += 1;
     }
 
@@ -244,21 +254,19 @@ pub fn run_controller(
     let stamp = Time::now();
     outputs.publish_command(stamp, &result);
     let inputs = lock(&inbox).snapshot();
-    outputs.publish_diagnostics(cycle_diagnostics(&CycleReport {
-        name: &name,
-        hardware_id: &config.namespace,
-        cycle: stats.cycles,
+    let timing = CycleTiming {
+        jitter_us: f64::NAN,
+        latency_us: f64::NAN,
+        missed_deadlines: clock.missed(),
+    };
+    outputs.publish_diagnostics(diagnostics(
+        stats.cycles,
         stamp,
-        result: &result,
-        target_kind: kind,
-        inputs: &inputs,
-        timing: CycleTiming {
-            jitter_us: f64::NAN,
-            latency_us: f64::NAN,
-            missed_deadlines: clock.missed(),
-        },
-        timeout_s: config.state_timeout_s,
-    }));
+        &result,
+        kind,
+        &inputs,
+        timing,
+    ));
     std::thread::sleep(Duration::from_secs_f64(config.linger_s));
 
     Ok(RunSummary {

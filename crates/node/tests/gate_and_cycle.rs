@@ -156,12 +156,8 @@ fn no_fresh_state_means_zero_thrust() {
     assert_eq!(r.condition, Condition::Tracking);
     assert_eq!(r.thrust, thrust);
     let c_t = params().thrusters.rotor_coefficient;
-    for j in 0..6 {
-        let w = r.rotor_speed[j];
-        assert!(
-            (c_t * w * w.abs() - thrust[j]).abs() < 1e-9,
-            "ω of thruster {j}"
-        );
+    for (j, (w, f)) in r.rotor_speed.iter().zip(thrust).enumerate() {
+        assert!((c_t * w * w.abs() - f).abs() < 1e-9, "ω of thruster {j}");
     }
     let r = core.cycle(t0 + Duration::from_millis(600), Some(&s), &[0.0; 12]);
     assert!(matches!(r.condition, Condition::Stale { age_s } if (age_s - 0.6).abs() < 1e-6));
