@@ -27,6 +27,10 @@ enum Command {
     Solve(cli::solve::Args),
     /// Analyses of the problem: `eompc analyze convexity` runs the convexity test of §4.1.
     Analyze(cli::analyze::Args),
+    /// The controller as a real-time ROS 2 node (pose_gt in, thrusters/id_<i>/input out).
+    Node(cli::node::Args),
+    /// The plant as a ROS 2 node (publishes pose_gt, takes the thruster inputs).
+    SimNode(cli::sim_node::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +42,8 @@ fn main() -> ExitCode {
         Command::Bench(args) => cli::bench::run(args),
         Command::Reproduce(args) => cli::reproduce::run(args),
         Command::Analyze(args) => cli::analyze::run(args),
+        Command::Node(args) => cli::node::run(args),
+        Command::SimNode(args) => cli::sim_node::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,8 @@ pub mod bench;
 pub mod closed_loop;
 pub mod error;
 pub mod reproduce;
+pub mod node;
+pub mod sim_node;
 pub mod simulate;
 pub mod solve;
 pub mod trajectory;

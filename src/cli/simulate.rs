@@ -113,6 +113,9 @@ pub struct Args {
     /// Show a progress bar (default: when standard error is a terminal).
     #[arg(long)]
     pub progress: bool,
+    /// Also record the run as MCAP (ROS 2 messages: opens in Foxglove and `ros2 bag`).
+    #[arg(long, value_name = "FILE")]
+    pub mcap: Option<PathBuf>,
 }
 
 fn delay(s: &str) -> Result<sim::closed_loop::Delay, String> {
@@ -137,7 +140,7 @@ fn number(s: &str) -> Result<f64, String> {
         .map_err(|_| format!("'{s}' is not a number"))
 }
 
-fn finite(s: &str) -> Result<f64, String> {
+pub(crate) fn finite(s: &str) -> Result<f64, String> {
     let v = number(s)?;
     if v.is_finite() {
         Ok(v)
@@ -146,7 +149,7 @@ fn finite(s: &str) -> Result<f64, String> {
     }
 }
 
-fn non_negative(s: &str) -> Result<f64, String> {
+pub(crate) fn non_negative(s: &str) -> Result<f64, String> {
     let v = finite(s)?;
     if v >= 0.0 {
         Ok(v)
@@ -155,7 +158,7 @@ fn non_negative(s: &str) -> Result<f64, String> {
     }
 }
 
-fn positive(s: &str) -> Result<f64, String> {
+pub(crate) fn positive(s: &str) -> Result<f64, String> {
     let v = finite(s)?;
     if v > 0.0 {
         Ok(v)
@@ -164,7 +167,7 @@ fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
-fn position(s: &str) -> Result<[f64; 3], String> {
+pub(crate) fn position(s: &str) -> Result<[f64; 3], String> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != 3 {
         return Err(format!(
@@ -230,6 +233,35 @@ fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
     std::fs::rename(&tmp, path).map_err(|e| CliError::context(path.display(), e))
 }
 
+/// The `--mcap` recording: the measured state and the thrust command of each log row.
+struct McapLog(sim::record::McapRecorder, PathBuf);
+
+impl McapLog {
+    fn create(path: &Path) -> Result<McapLog, CliError> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| CliError::context(dir.display(), e))?;
+        }
+        let rec =
+            sim::record::McapRecorder::create(path).map_err(|e| CliError::context("--mcap", e))?;
+        Ok(McapLog(rec, path.to_path_buf()))
+    }
+
+    fn row(&mut self, plant: &Plant, thrust: &[f64; 6]) -> Result<(), CliError> {
+        let t = plant.time();
+        self.0
+            .record_odometry(t, &plant.state())
+            .and_then(|_| self.0.record_thrust(t, thrust))
+            .map_err(|e| CliError::context("--mcap", e))
+    }
+
+    fn finish(self) -> Result<(), CliError> {
+        self.0
+            .finish()
+            .map_err(|e| CliError::context(self.1.display(), e))?;
+        Ok(())
+    }
+}
+
 /// Run `eompc simulate`.
 pub fn run(args: Args) -> Result<(), CliError> {
     if args.controller.variant().is_some() {
@@ -260,6 +292,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let mut rows = 1;
     let (mut max_roll, mut max_pitch, mut highest_z) = (0.0f64, 0.0f64, start[2]);
     let mut flags = sim::plant::thrusters::CommandFlags::default();
+    let mut mcap = match &args.mcap {
+        Some(path) => Some(McapLog::create(path)?),
+        None => None,
+    };
+    if let Some(m) = &mut mcap {
+        m.row(&plant, &[0.0; 6])?;
+    }
     let log_dt = 1.0 / args.log_rate;
     let total_rows = (duration / log_dt - 1e-9).ceil().max(1.0) as u64;
     for k in 1..=total_rows {
@@ -275,6 +314,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
         highest_z = highest_z.max(s[2]);
         csv_row(&mut log, &plant);
         rows += 1;
+        if let Some(m) = &mut mcap {
+            m.row(&plant, &thrust)?;
+        }
+    }
+    if let Some(m) = mcap {
+        m.finish()?;
     }
 
     let metrics = Metrics {

@@ -3,3 +3,4 @@
 pub mod closed_loop;
 pub mod current;
 pub mod plant;
+pub mod record;
