@@ -10,19 +10,47 @@ use std::path::PathBuf;
 /// The law the node runs.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Controller {
-    /// PD + restoring feed-forward, clipped to ±800 N: a stand-in until the MPC is plugged in.
+    /// Conventional MPC (Eq. 19).
+    #[value(name = "co-mpc1")]
+    CoMpc1,
+    /// Energy-optimal MPC with the system-level power term and constraint (Eq. 21).
+    #[value(name = "eo-mpc1")]
+    EoMpc1,
+    /// Energy-optimal MPC with the thrust-rate term (Eq. 24).
+    #[value(name = "eo-mpc2")]
+    EoMpc2,
+    /// Both (Eq. 25).
+    #[value(name = "eo-mpc3")]
+    EoMpc3,
+    /// PD + restoring feed-forward, clipped to ±800 N (a simple law for testing the wiring).
     StandIn,
+}
+
+impl Controller {
+    fn variant(self) -> Option<mpc::Variant> {
+        match self {
+            Controller::CoMpc1 => Some(mpc::Variant::CoMpc1),
+            Controller::EoMpc1 => Some(mpc::Variant::EoMpc1),
+            Controller::EoMpc2 => Some(mpc::Variant::EoMpc2),
+            Controller::EoMpc3 => Some(mpc::Variant::EoMpc3),
+            Controller::StandIn => None,
+        }
+    }
 }
 
 /// Arguments of `eompc node`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// TOML file whose `[node]` table sets the parameters (flags override it).
+    /// TOML file: the controller's configuration (as `simulate --config`), whose `[node]` table
+    /// sets the node's parameters (flags override both).
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
     /// The control law.
-    #[arg(long, value_enum, default_value = "stand-in")]
+    #[arg(long, value_enum, default_value = "eo-mpc1")]
     pub controller: Controller,
+    /// Override one controller configuration field, e.g. `--set solver.tol=1e-6` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// ROS 2 namespace of the vehicle [default /rexrov2].
     #[arg(long, value_name = "NS")]
     pub namespace: Option<String>,
@@ -105,11 +133,20 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let params = super::vehicle_params(args.vehicle.as_deref())?;
     let trajectory =
         node::load_trajectory(&config.trajectory).map_err(|e| CliError(e.to_string()))?;
-    let law: Box<dyn node::ControlLaw> = match args.controller {
-        Controller::StandIn => Box::new(
+    let law: Box<dyn node::ControlLaw> = match args.controller.variant() {
+        None => Box::new(
             node::StandIn::new(&params, node::StandInGains::default())
                 .map_err(|e| CliError::context("--controller stand-in", e))?,
         ),
+        Some(variant) => {
+            // The MPC's shooting interval is the node's period: --rate sets both.
+            let mut overrides = args.set.clone();
+            overrides.push(format!("rate_hz={}", config.rate_hz));
+            let cfg =
+                super::closed_loop::controller_config(variant, args.config.as_deref(), &overrides)?;
+            let c = mpc::Controller::new(cfg, &params).map_err(|e| CliError(e.to_string()))?;
+            Box::new(node::MpcLaw::new(c))
+        }
     };
     let stop = node::stop_on_signals().map_err(|e| CliError(e.to_string()))?;
     eprintln!(

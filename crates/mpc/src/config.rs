@@ -254,7 +254,11 @@ impl ControllerConfig {
         Self::from_value(value, source)
     }
 
-    fn from_value(value: toml::Value, source: &str) -> Result<Self, ConfigError> {
+    fn from_value(mut value: toml::Value, source: &str) -> Result<Self, ConfigError> {
+        // One file may also carry the ROS 2 node's `[node]` table: it is the node's to read.
+        if let Some(t) = value.as_table_mut() {
+            t.remove("node");
+        }
         let cfg: ControllerConfig = value.try_into().map_err(|e: toml::de::Error| ConfigError {
             source: source.into(),
             field: None,

@@ -168,3 +168,51 @@ impl ControlLaw for StandIn {
         "stand-in (PD + restoring feed-forward)"
     }
 }
+
+/// The MPC controller behind the node's control-law interface.
+pub struct MpcLaw {
+    controller: mpc::Controller,
+    name: String,
+}
+
+impl MpcLaw {
+    /// Wrap a controller.
+    pub fn new(controller: mpc::Controller) -> Self {
+        let name = controller.config().variant.name().to_string();
+        MpcLaw { controller, name }
+    }
+}
+
+impl ControlLaw for MpcLaw {
+    fn step(&mut self, state: &[f64; 12], target: &[f64; 12]) -> ThrustCommand {
+        let c = self.controller.step(state, target);
+        let d = &c.diagnostics;
+        let status = match (d.status, d.solver_status) {
+            (mpc::StepStatus::Solved, _) => "solved".to_string(),
+            (mpc::StepStatus::RejectedInput, _) => "rejected-input".to_string(),
+            (mpc::StepStatus::Failed, Some(s)) => format!("failed-{s}"),
+            (mpc::StepStatus::Failed, None) => "failed".to_string(),
+        };
+        ThrustCommand {
+            thrust: c.thrust,
+            status,
+            iterations: d.iterations,
+            solve_time_us: d.solve_time_us,
+            system_power_w: d.system_power_w,
+            // Algorithm 5 may relax the bound up to the hardware limit; the command is within
+            // the bound of the problem it came from.
+            finite_and_bounded: c
+                .thrust
+                .iter()
+                .all(|f| f.is_finite() && f.abs() <= d.thrust_bound + 1e-9),
+        }
+    }
+
+    fn interval(&self) -> Option<f64> {
+        Some(self.controller.interval())
+    }
+
+    fn name(&self) -> &str {
+        &self.name
+    }
+}

@@ -30,7 +30,7 @@ pub mod topics;
 pub use rosmsg;
 
 pub use config::{ConfigError, NodeConfig, StampCheck, StartOn};
-pub use control::{ControlLaw, StandIn, StandInGains, ThrustCommand};
+pub use control::{ControlLaw, MpcLaw, StandIn, StandInGains, ThrustCommand};
 pub use error::NodeError;
 pub use run::{load_trajectory, run_controller, RunSummary};
 pub use shutdown::stop_on_signals;
