@@ -69,6 +69,8 @@ fn sim_node_and_node_close_the_loop_like_the_offline_simulation() {
     let node = Command::new(bin)
         .args([
             "node",
+            "--controller",
+            "stand-in",
             "--json",
             "--rate",
             &RATE_HZ.to_string(),

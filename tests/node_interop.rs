@@ -1,8 +1,10 @@
 //! `eompc node` against an independent DDS implementation: Eclipse Cyclone DDS (PyPI
 //! `cyclonedds`) playing the vehicle on the ROS 2 wire names (tests/interop/peer.py).
 //!
-//! Checks the command rate, every command against the control law on the same state and
-//! target, that bad state messages are refused (and counted) and never steer, zero thrust
+//! Checks the command rate, every command against `mpc::Controller::step` on the same states
+//! and targets (the node runs EO-MPC1; the test replays the cycles' inputs in order through its
+//! own controller, which must give the same thrusts), that bad state messages are refused (and
+//! counted) and never steer, zero thrust
 //! once the states stop, and zero thrust plus exit status 0 after SIGTERM. Prints the node's
 //! jitter and latency and the wire latency the peer saw.
 //!
@@ -11,7 +13,6 @@
 //! fails.
 
 use node::rosmsg::unwrap_near;
-use node::{StandIn, StandInGains};
 use serde_json::Value;
 use std::process::{Child, Command, Stdio};
 
@@ -21,6 +22,29 @@ use python::{python_with, root};
 use std::time::{Duration, Instant};
 
 const RATE_HZ: f64 = 10.0;
+/// The node's controller: EO-MPC1 at the test's rate, Gauss–Newton so that even the cold first
+/// solve fits in a period.
+const CONTROLLER_OVERRIDE: &str = "solver.hessian=\"gauss-newton\"";
+
+/// The same controller in-process.
+fn controller() -> mpc::Controller {
+    let text = mpc::PAPER_CONFIGS
+        .iter()
+        .find(|(v, _)| *v == mpc::Variant::EoMpc1)
+        .expect("EO-MPC1")
+        .1;
+    let cfg = mpc::ControllerConfig::with_overrides(
+        text,
+        "test",
+        &[
+            CONTROLLER_OVERRIDE.to_string(),
+            format!("rate_hz={RATE_HZ}"),
+        ],
+    )
+    .expect("config");
+    mpc::Controller::new(cfg, &uuv::VehicleParams::rexrov2().expect("RexROV 2"))
+        .expect("controller")
+}
 
 fn wait_with_timeout(child: &mut Child, limit: Duration, what: &str) -> std::process::ExitStatus {
     let start = Instant::now();
@@ -71,6 +95,10 @@ fn node_interoperates_with_cyclone_dds() {
         .args([
             "node",
             "--json",
+            "--controller",
+            "eo-mpc1",
+            "--set",
+            CONTROLLER_OVERRIDE,
             "--rate",
             &RATE_HZ.to_string(),
             "--duration",
@@ -127,7 +155,7 @@ struct Cycle<'a> {
 fn check(r: &Value, summary: &Value) {
     let params = uuv::VehicleParams::rexrov2().expect("RexROV 2");
     let c_t = params.thrusters.rotor_coefficient;
-    let law = StandIn::new(&params, StandInGains::default()).expect("stand-in");
+    let mut law = controller();
     let publish_start = r["publish_start_ns"].as_i64().expect("start");
     let publish_end = r["publish_end_ns"].as_i64().expect("end");
     let sigterm = r["sigterm_ns"].as_i64().expect("sigterm");
@@ -214,7 +242,8 @@ fn check(r: &Value, summary: &Value) {
     );
     assert!(gap_max < 2.5 / RATE_HZ, "a command interval of {gap_max} s");
 
-    // 2. Values: each tracking command equals the law on the state and target it used.
+    // 2. Values: each tracking command equals Controller::step on the state and target it used,
+    //    the cycles replayed in order (the MPC's warm start makes it depend on its history).
     let mut checked = 0;
     let mut wire_latency_us = Vec::new();
     for c in cycles.iter().filter(|c| value(c, "zero_thrust") == "false") {
@@ -235,7 +264,7 @@ fn check(r: &Value, summary: &Value) {
             .expect("the state used was one we sent");
         let mut t = target;
         t[5] = unwrap_near(t[5], state[5]);
-        let f = law.thrust(state, &t);
+        let f = law.step(state, &t).thrust;
         for i in 0..6 {
             let Some((received, _, omega)) = omega_at(i, c.stamp) else {
                 continue;
