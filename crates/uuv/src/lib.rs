@@ -4,6 +4,7 @@
 //! second derivatives for the optimiser). Equation numbers refer to the paper (SPEC §2).
 #![deny(missing_docs)]
 
+mod controller;
 mod dual;
 mod error;
 pub mod kinematics;
@@ -20,4 +21,6 @@ pub use params::{
     Dimensions, Hydrodynamics, Hydrostatics, RigidBody, Thrusters, VehicleParams, REXROV2_TOML,
 };
 pub use real::Real;
-pub use rk4::{interval, interval_hessian, interval_jacobian, IntervalJacobian};
+pub use rk4::{
+    interval, interval_hessian, interval_jacobian, interval_jacobian_hessian, IntervalJacobian,
+};

@@ -1,6 +1,7 @@
 //! The vehicle dynamics M ν̇ + C(ν)ν + D(ν)ν = τ + g(η), η̇ = J(η)ν (Eqs. 12–15), generic over
 //! the scalar type, with the plant's extensions (current, full added mass, partial submersion).
 
+use crate::controller::{rates, ControllerDynamics};
 use crate::error::ParamsError;
 use crate::kinematics::{rotate, Attitude};
 use crate::power::PowerModel;
@@ -47,6 +48,8 @@ pub struct Model {
     center_of_buoyancy: [f64; 3],
     abs_eps: f64,
     power: PowerModel,
+    /// The analytic fast path's constants when this is a controllers' model.
+    controller: Option<ControllerDynamics>,
 }
 
 fn to_rows(m: &Matrix6<f64>) -> [[f64; 6]; 6] {
@@ -170,7 +173,7 @@ impl Model {
         };
         let inverse = mass_matrix.try_inverse().ok_or_else(singular)?;
         let allocation = params.allocation_matrix();
-        Ok(Model {
+        let mut model = Model {
             mass: params.rigid_body.mass,
             inertia: params.rigid_body.inertia,
             added_mass: to_rows(&added),
@@ -186,7 +189,35 @@ impl Model {
             center_of_buoyancy: params.hydrostatics.center_of_buoyancy,
             abs_eps: options.abs_eps,
             power: PowerModel::from_params(params),
-        })
+            controller: None,
+        };
+        model.controller = ControllerDynamics::new(&model);
+        Ok(model)
+    }
+
+    /// True when this is a controllers' model (diagonal M_A, smooth |x| with ε > 0), whose
+    /// shooting interval and its derivatives ([`crate::rk4`]) use the hand-derived `f64` code;
+    /// false for any other model (full M_A, exact |x|), which uses the dual-number code.
+    pub fn has_analytic_derivatives(&self) -> bool {
+        self.controller.is_some()
+    }
+
+    pub(crate) fn controller_dynamics(&self) -> Option<&ControllerDynamics> {
+        self.controller.as_ref()
+    }
+
+    /// (r_G, r_B).
+    pub(crate) fn centers(&self) -> ([f64; 3], [f64; 3]) {
+        (self.center_of_gravity, self.center_of_buoyancy)
+    }
+
+    /// h(ζ, f_T) in `f64`, no current, fully submerged: [`Model::state_derivative`] by the
+    /// fast path for a controllers' model (equal to it to rounding), by it otherwise.
+    pub fn state_derivative_fast(&self, zeta: &[f64; 12], thrust: &[f64; 6]) -> [f64; 12] {
+        match &self.controller {
+            Some(d) => rates(d, zeta, &d.thrust_acceleration(thrust)),
+            None => self.state_derivative(zeta, thrust, &[0.0; 3]),
+        }
     }
 
     /// ζ̇ = h(ζ, f_T, v_c) (Eq. 15): state derivative with the current `current_world`

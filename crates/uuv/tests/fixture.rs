@@ -64,3 +64,24 @@ fn rk4_interval_matches_casadi() {
         }
     }
 }
+
+#[test]
+fn fast_state_derivative_matches_casadi() {
+    let model = Model::controller(&VehicleParams::rexrov2().unwrap()).unwrap();
+    assert!(model.has_analytic_derivatives());
+    for (n, check) in model_checks().iter().enumerate() {
+        let x: [f64; 12] = array(&check["x"]);
+        let u: [f64; 6] = array(&check["u"]);
+        let expected: [f64; 12] = array(&check["xdot"]);
+        let got = model.state_derivative_fast(&x, &u);
+        for i in 0..12 {
+            common::assert_close(
+                &format!("check {n} xdot[{i}]"),
+                got[i],
+                expected[i],
+                1e-9,
+                1e-3,
+            );
+        }
+    }
+}

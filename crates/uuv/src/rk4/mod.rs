@@ -1,14 +1,50 @@
 //! Classic RK4 (Eq. 17) and the shooting interval F(x, u) of the controller: `substeps` RK4
 //! steps of dt/substeps with zero-order-hold thrust, with exact first and second derivatives.
 
+#[doc(hidden)]
+pub mod fast;
 mod hessian;
 mod jacobian;
 
-pub use hessian::interval_hessian;
-pub use jacobian::{interval_jacobian, IntervalJacobian};
+pub use jacobian::IntervalJacobian;
 
 use crate::real::build;
 use crate::{Model, Real};
+use nalgebra::SMatrix;
+
+/// The dual-number implementations for any [`Model`] (plant or controller), the reference the
+/// analytic fast path is checked against. The functions of [`crate::rk4`] choose between them.
+pub mod generic {
+    pub use super::hessian::interval_hessian;
+    pub use super::jacobian::interval_jacobian;
+
+    use super::step_with;
+    use crate::Model;
+
+    /// F(x, u): `substeps` RK4 steps of dt/substeps (no current, thrust held); 0 counts as 1.
+    pub fn interval(
+        model: &Model,
+        x: &[f64; 12],
+        u: &[f64; 6],
+        dt: f64,
+        substeps: usize,
+    ) -> [f64; 12] {
+        let n = substeps.max(1);
+        let h = dt / n as f64;
+        let acc = model.thrust_acceleration(u);
+        let mut xk = *x;
+        for _ in 0..n {
+            xk = step_with(&xk, h, |z| {
+                let mut d = model.unforced_derivative(z, &[0.0; 3], 1.0);
+                for i in 0..6 {
+                    d[6 + i] += acc[i];
+                }
+                d
+            });
+        }
+        xk
+    }
+}
 
 /// One classic RK4 step of size `h` for ẋ = f(x) (Eq. 17).
 #[inline(always)]
@@ -53,19 +89,63 @@ pub fn step<S: Real>(
 }
 
 /// F(x, u): `substeps` RK4 steps of dt/substeps (no current, thrust held); 0 substeps count as 1.
+///
+/// A controllers' model ([`Model::has_analytic_derivatives`]) takes the plain-`f64` fast path,
+/// any other [`generic::interval`].
 pub fn interval(model: &Model, x: &[f64; 12], u: &[f64; 6], dt: f64, substeps: usize) -> [f64; 12] {
-    let n = substeps.max(1);
-    let h = dt / n as f64;
-    let acc = model.thrust_acceleration(u);
-    let mut xk = *x;
-    for _ in 0..n {
-        xk = step_with(&xk, h, |z| {
-            let mut d = model.unforced_derivative(z, &[0.0; 3], 1.0);
-            for i in 0..6 {
-                d[6 + i] += acc[i];
-            }
-            d
-        });
+    match model.controller_dynamics() {
+        Some(d) => fast::interval(d, x, u, dt, substeps),
+        None => generic::interval(model, x, u, dt, substeps),
     }
-    xk
+}
+
+/// F(x, u), A = ∂F/∂x and B = ∂F/∂u of `substeps` RK4 steps of dt/substeps (0 counts as 1),
+/// exact: hand-derived sensitivities for a controllers' model, else [`generic::interval_jacobian`].
+pub fn interval_jacobian(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+) -> IntervalJacobian {
+    match model.controller_dynamics() {
+        Some(d) => fast::jacobian(d, x, u, dt, substeps),
+        None => generic::interval_jacobian(model, x, u, dt, substeps),
+    }
+}
+
+/// ∇²_{(x,u)} (λᵀ F(x, u)), 18×18 in the order (x, u), of `substeps` RK4 steps of dt/substeps
+/// (0 counts as 1). The position rows and columns are zero (h ignores position). Hand-derived
+/// for a controllers' model, else [`generic::interval_hessian`].
+pub fn interval_hessian(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    lambda: &[f64; 12],
+) -> SMatrix<f64, 18, 18> {
+    match model.controller_dynamics() {
+        Some(d) => fast::jacobian_hessian(d, x, u, dt, substeps, lambda).1,
+        None => generic::interval_hessian(model, x, u, dt, substeps, lambda),
+    }
+}
+
+/// [`interval_jacobian`] and [`interval_hessian`] at the same (x, u) from one forward pass
+/// (for a controllers' model the Hessian costs little more than the Jacobian then).
+pub fn interval_jacobian_hessian(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    lambda: &[f64; 12],
+) -> (IntervalJacobian, SMatrix<f64, 18, 18>) {
+    match model.controller_dynamics() {
+        Some(d) => fast::jacobian_hessian(d, x, u, dt, substeps, lambda),
+        None => (
+            generic::interval_jacobian(model, x, u, dt, substeps),
+            generic::interval_hessian(model, x, u, dt, substeps, lambda),
+        ),
+    }
 }

@@ -1,7 +1,6 @@
 //! Shared test helpers: a seeded PRNG, random states, central finite differences.
 #![allow(dead_code)]
 
-
 /// SplitMix64: small, deterministic.
 pub struct Rng(pub u64);
 
@@ -54,4 +53,3 @@ pub fn assert_close(what: &str, a: f64, b: f64, rel: f64, floor: f64) {
         tol
     );
 }
-
