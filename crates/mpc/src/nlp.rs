@@ -192,6 +192,77 @@ impl MpcNlp {
     fn r_delta(&self, i: usize) -> f64 {
         self.form.gamma2 * self.form.r[i]
     }
+
+    /// (ζ, f_T) of stage k's z_k.
+    fn interval_input(&self, k: usize, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
+        let st = &self.stages[k];
+        let (z, _) = stage_vector(x, u);
+        let zeta: [f64; NX] = z[..NX].try_into().expect("12 states");
+        let f: [f64; NU] = z[st.thrust..st.thrust + NU].try_into().expect("6 thrusts");
+        (zeta, f)
+    }
+
+    /// ζ⁺ into `next[..NX]` and ∂x_{k+1}/∂z_k (column-major, `nx_{k+1} × nz_k`) into `jac`,
+    /// with the carried thrust's identity rows of an augmented next stage.
+    fn write_interval_jacobian(
+        &self,
+        k: usize,
+        ij: &uuv::IntervalJacobian,
+        next: &mut [f64],
+        jac: &mut [f64],
+    ) {
+        let st = &self.stages[k];
+        let nz = st.nx + st.nu;
+        let nxn = self.stages[k + 1].nx;
+        next[..NX].copy_from_slice(&ij.x_next);
+        jac[..nxn * nz].iter_mut().for_each(|v| *v = 0.0);
+        for c in 0..NX {
+            for r in 0..NX {
+                jac[c * nxn + r] = ij.a[(r, c)];
+            }
+        }
+        for c in 0..NU {
+            for r in 0..NX {
+                jac[(st.thrust + c) * nxn + r] = ij.b[(r, c)];
+            }
+        }
+        if nxn > NX {
+            for c in 0..NU {
+                jac[(st.thrust + c) * nxn + NX + c] = 1.0;
+            }
+        }
+    }
+
+    /// Add the interval's 18×18 ∇²(λᵀF) (order (ζ, f_T)) to stage k's `nz × nz` block.
+    fn add_interval_hessian(&self, k: usize, h: &uuv::IntervalHessian, hess: &mut [f64]) {
+        let st = &self.stages[k];
+        let nz = st.nx + st.nu;
+        let map = |i: usize| if i < NX { i } else { st.thrust + i - NX };
+        for j in 0..NX + NU {
+            for i in 0..NX + NU {
+                let v = h[(i, j)];
+                if v != 0.0 {
+                    hess[map(j) * nz + map(i)] += v;
+                }
+            }
+        }
+    }
+
+    /// The carried thrust of an augmented next stage, then a finiteness check of x_{k+1}.
+    fn finish_next(&self, k: usize, f: &[f64; NU], next: &mut [f64]) -> Result<(), EvalError> {
+        let nxn = self.stages[k + 1].nx;
+        if nxn > NX {
+            next[NX..NX + NU].copy_from_slice(f);
+        }
+        if next[..nxn].iter().any(|v| !v.is_finite()) {
+            return Err(EvalError {
+                function: "dynamics",
+                stage: k,
+                message: "non-finite state".into(),
+            });
+        }
+        Ok(())
+    }
 }
 
 /// z_k assembled from the solver's (x, u) split into a fixed buffer.
@@ -251,11 +322,7 @@ impl OcpProblem for MpcNlp {
         next: &mut [f64],
         jac: Option<&mut [f64]>,
     ) -> Result<(), EvalError> {
-        let st = &self.stages[k];
-        let (z, nz) = stage_vector(x, u);
-        let zeta: [f64; NX] = z[..NX].try_into().expect("12 states");
-        let f: [f64; NU] = z[st.thrust..st.thrust + NU].try_into().expect("6 thrusts");
-        let nxn = self.stages[k + 1].nx;
+        let (zeta, f) = self.interval_input(k, x, u);
         let (dt, n) = (self.form.interval, self.form.substeps);
         match jac {
             None => {
@@ -264,36 +331,36 @@ impl OcpProblem for MpcNlp {
             }
             Some(jac) => {
                 let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
-                next[..NX].copy_from_slice(&ij.x_next);
-                jac[..nxn * nz].iter_mut().for_each(|v| *v = 0.0);
-                for c in 0..NX {
-                    for r in 0..NX {
-                        jac[c * nxn + r] = ij.a[(r, c)];
-                    }
-                }
-                for c in 0..NU {
-                    for r in 0..NX {
-                        jac[(st.thrust + c) * nxn + r] = ij.b[(r, c)];
-                    }
-                }
-                if nxn > NX {
-                    for c in 0..NU {
-                        jac[(st.thrust + c) * nxn + NX + c] = 1.0;
-                    }
-                }
+                self.write_interval_jacobian(k, &ij, next, jac);
             }
         }
-        if nxn > NX {
-            next[NX..NX + NU].copy_from_slice(&f);
-        }
-        if next[..nxn].iter().any(|v| !v.is_finite()) {
-            return Err(EvalError {
-                function: "dynamics",
-                stage: k,
-                message: "non-finite state".into(),
-            });
-        }
-        Ok(())
+        self.finish_next(k, &f, next)
+    }
+
+    fn dynamics_with_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        next: &mut [f64],
+        jac: &mut [f64],
+        hess: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        let (zeta, f) = self.interval_input(k, x, u);
+        let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
+        let (ij, h) = uuv::interval_jacobian_hessian(
+            &self.model,
+            &zeta,
+            &f,
+            self.form.interval,
+            self.form.substeps,
+            &lambda,
+        );
+        self.write_interval_jacobian(k, &ij, next, jac);
+        self.add_interval_hessian(k, &h, hess);
+        self.finish_next(k, &f, next)?;
+        Ok(true)
     }
 
     fn cost(
@@ -478,11 +545,7 @@ impl OcpProblem for MpcNlp {
         m: &[f64],
         hess: &mut [f64],
     ) -> Result<bool, EvalError> {
-        let st = &self.stages[k];
-        let (z, _) = stage_vector(x, u);
-        let nz = st.nx + st.nu;
-        let zeta: [f64; NX] = z[..NX].try_into().expect("12 states");
-        let f: [f64; NU] = z[st.thrust..st.thrust + NU].try_into().expect("6 thrusts");
+        let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
         let h = uuv::interval_hessian(
             &self.model,
@@ -492,16 +555,7 @@ impl OcpProblem for MpcNlp {
             self.form.substeps,
             &lambda,
         );
-        // (x, u) order of the 18×18 block → positions in z_k.
-        let map = |i: usize| if i < NX { i } else { st.thrust + i - NX };
-        for j in 0..NX + NU {
-            for i in 0..NX + NU {
-                let v = h[(i, j)];
-                if v != 0.0 {
-                    hess[map(j) * nz + map(i)] += v;
-                }
-            }
-        }
+        self.add_interval_hessian(k, &h, hess);
         Ok(true)
     }
 }

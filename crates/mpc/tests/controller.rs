@@ -114,6 +114,8 @@ fn every_derivative_of_the_nlp_matches_finite_differences() {
         }
         let rep = check_derivatives(&nlp, &xs, &us, 1e-6).unwrap();
         assert!(rep.worst() < 1e-6, "{v}: {rep:?}");
+        // the one-call Jacobian+Hessian is the same computation as the separate calls
+        assert!(rep.combined_dynamics < 1e-12, "{v}: {rep:?}");
     }
 }
 

@@ -18,6 +18,9 @@ pub struct DerivativeReport {
     pub path_jacobian: f64,
     /// Path-constraint second derivatives contracted with the given multipliers.
     pub path_hessian: f64,
+    /// [`OcpProblem::dynamics_with_hessian`] against the separate calls it stands for
+    /// (value, Jacobian and Hessian; relative to each block's size).
+    pub combined_dynamics: f64,
 }
 
 impl DerivativeReport {
@@ -30,6 +33,7 @@ impl DerivativeReport {
             self.dynamics_hessian,
             self.path_jacobian,
             self.path_hessian,
+            self.combined_dynamics,
         ]
         .into_iter()
         .fold(0.0, f64::max)
@@ -100,6 +104,27 @@ pub fn check_derivatives<P: OcpProblem + ?Sized>(
             let has_h = problem.add_dynamics_hessian(k, &x[k], &u[k], &mult, &mut dh)?;
             let js = block_scale(&jac);
             let dhs = block_scale(&dh);
+            if has_h {
+                // the one-call form with uneven multipliers, against the separate calls
+                let mult2: Vec<f64> = (0..nxn).map(|r| 1.0 - 0.37 * r as f64).collect();
+                let mut dh_sep = vec![0.0; nz * nz];
+                problem.add_dynamics_hessian(k, &x[k], &u[k], &mult2, &mut dh_sep)?;
+                let (mut f2, mut jac2) = (vec![0.0; nxn], vec![0.0; nxn * nz]);
+                let mut dh2 = vec![0.0; nz * nz];
+                problem
+                    .dynamics_with_hessian(k, &x[k], &u[k], &mult2, &mut f2, &mut jac2, &mut dh2)?;
+                let fs = block_scale(&f);
+                let dh_sep_s = block_scale(&dh_sep);
+                for (a, b) in f2.iter().zip(&f) {
+                    rep.combined_dynamics = rep.combined_dynamics.max(rel(*a, *b, fs));
+                }
+                for (a, b) in jac2.iter().zip(&jac) {
+                    rep.combined_dynamics = rep.combined_dynamics.max(rel(*a, *b, js));
+                }
+                for (a, b) in dh2.iter().zip(&dh_sep) {
+                    rep.combined_dynamics = rep.combined_dynamics.max(rel(*a, *b, dh_sep_s));
+                }
+            }
             for i in 0..nz {
                 let hi = step(i);
                 let mut zp = z0.clone();

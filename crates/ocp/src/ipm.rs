@@ -166,6 +166,12 @@ pub struct Solver {
     gval: Vec<f64>,
     gjac: Vec<f64>,
     lhess: Vec<f64>,
+    /// Σ π ∇²F_k per stage (the layout of `lhess`), evaluated with the Jacobians when the
+    /// multipliers of the point were already known (after a step), so that the dynamics'
+    /// second derivatives share the first derivatives' forward pass.
+    dyn_hess: Vec<f64>,
+    /// `dyn_hess` belongs to the current point and multipliers.
+    dyn_hess_valid: bool,
     hess_scratch: Vec<f64>,
     // Evaluations at a trial point.
     t_fval: Vec<f64>,
@@ -283,6 +289,8 @@ impl Solver {
             gval: vec![0.0; ng],
             gjac: vec![0.0; n_gjac],
             lhess: vec![0.0; n_hess],
+            dyn_hess: vec![0.0; n_hess],
+            dyn_hess_valid: false,
             hess_scratch: vec![0.0; max_nz * max_nz],
             t_fval: vec![0.0; nx],
             t_gval: vec![0.0; ng],
@@ -495,7 +503,10 @@ impl Solver {
 
         // First evaluation: derivatives, scaling, then slacks and duals.
         let t = Instant::now();
-        if self.eval_derivatives(problem, true).is_err() {
+        if self
+            .eval_derivatives(problem, true, start == Start::WarmPrimalDual)
+            .is_err()
+        {
             timing.derivatives += t.elapsed().as_secs_f64();
             return self.fail_info(Status::EvaluationError, 0);
         }
@@ -806,8 +817,8 @@ impl Solver {
             self.take_step(alpha_taken, alpha_du);
             merit = new_merit;
             let t = Instant::now();
-            let ok =
-                self.eval_derivatives(problem, false).is_ok() && self.eval_hessian(problem).is_ok();
+            let ok = self.eval_derivatives(problem, false, true).is_ok()
+                && self.eval_hessian(problem).is_ok();
             timing.derivatives += t.elapsed().as_secs_f64();
             if !ok {
                 return self.finish_on_limit(
@@ -1252,7 +1263,7 @@ impl Solver {
                 info.status, info.iterations, info.objective
             );
         }
-        if self.eval_derivatives(problem, false).is_err() {
+        if self.eval_derivatives(problem, false, false).is_err() {
             return RestorationOutcome::Failed;
         }
         let errs = self.errors();
@@ -1287,7 +1298,7 @@ impl Solver {
         if !best_is_cur {
             self.cur.copy_from(&self.best);
             from_best = true;
-            if self.eval_derivatives(problem, false).is_err() {
+            if self.eval_derivatives(problem, false, false).is_err() {
                 return self.fail_info(Status::EvaluationError, iterations);
             }
         }
@@ -1613,11 +1624,18 @@ impl Solver {
 
     /// Values and first derivatives at the current point; on the first call of a solve also
     /// the scaling of the objective and of the path constraints.
+    ///
+    /// With `with_hessian` (and exact second derivatives) the dynamics' Hessians at the
+    /// current multipliers π are evaluated in the same call as their Jacobians and kept for
+    /// [`Self::eval_hessian`]; pass it only when π is the point's final π.
     fn eval_derivatives<P: OcpProblem + ?Sized>(
         &mut self,
         problem: &P,
         first: bool,
+        with_hessian: bool,
     ) -> Result<(), EvalError> {
+        let with_hessian = with_hessian && self.settings.hessian == HessianMode::Exact;
+        self.dyn_hess_valid = false;
         let lay = &self.layout;
         let n = lay.horizon();
         for k in 0..=n {
@@ -1635,13 +1653,29 @@ impl Solver {
             self.cost_k[k] = c;
             if k < n {
                 let next = &mut self.fval[lay.x(k + 1)];
-                problem.dynamics(
-                    k,
-                    &z[rx.clone()],
-                    &z[ru.clone()],
-                    next,
-                    Some(self.riccati.jac_mut(k)),
-                )?;
+                if with_hessian {
+                    let nz = lay.dims[k].nz();
+                    let off = self.riccati.off.hess[k];
+                    let dh = &mut self.dyn_hess[off..off + nz * nz];
+                    dh.iter_mut().for_each(|v| *v = 0.0);
+                    problem.dynamics_with_hessian(
+                        k,
+                        &z[rx.clone()],
+                        &z[ru.clone()],
+                        &self.cur.pi[lay.x(k + 1)],
+                        next,
+                        self.riccati.jac_mut(k),
+                        dh,
+                    )?;
+                } else {
+                    problem.dynamics(
+                        k,
+                        &z[rx.clone()],
+                        &z[ru.clone()],
+                        next,
+                        Some(self.riccati.jac_mut(k)),
+                    )?;
+                }
                 if next.iter().any(|v| !v.is_finite())
                     || self.riccati.jac_mut(k).iter().any(|v| !v.is_finite())
                 {
@@ -1702,6 +1736,7 @@ impl Solver {
                 self.ghi[i] *= self.gscale[i];
             }
         }
+        self.dyn_hess_valid = with_hessian;
         Ok(())
     }
 
@@ -1723,7 +1758,13 @@ impl Solver {
                 *o = self.obj_scale * v;
             }
             if k < n && self.settings.hessian == HessianMode::Exact {
-                problem.add_dynamics_hessian(k, x, u, &self.cur.pi[lay.x(k + 1)], lh)?;
+                if self.dyn_hess_valid {
+                    for (o, v) in lh.iter_mut().zip(&self.dyn_hess[off..off + nz * nz]) {
+                        *o += v;
+                    }
+                } else {
+                    problem.add_dynamics_hessian(k, x, u, &self.cur.pi[lay.x(k + 1)], lh)?;
+                }
             }
             let ng = lay.dims[k].ng;
             if ng > 0 {
@@ -1742,6 +1783,7 @@ impl Solver {
                 return Err(nonfinite("Hessian", k));
             }
         }
+        self.dyn_hess_valid = false;
         Ok(())
     }
 

@@ -127,6 +127,25 @@ pub trait OcpProblem {
         Ok(())
     }
 
+    /// [`OcpProblem::dynamics`] with its Jacobian and [`OcpProblem::add_dynamics_hessian`] at
+    /// the same (x, u) in one call, for problems whose second derivatives reuse the first
+    /// ones' work (a shooting interval's forward sensitivities). The solver calls it when it
+    /// needs both; the default calls the two methods.
+    #[allow(clippy::too_many_arguments)]
+    fn dynamics_with_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        multipliers: &[f64],
+        next: &mut [f64],
+        jac: &mut [f64],
+        hess: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        self.dynamics(k, x, u, next, Some(jac))?;
+        self.add_dynamics_hessian(k, x, u, multipliers, hess)
+    }
+
     /// Add Σ_i m_i ∇²F_{k,i} (second derivatives of the dynamics) to `hess` and return
     /// `Ok(true)`; return `Ok(false)` if the problem does not provide them (the default).
     fn add_dynamics_hessian(

@@ -200,4 +200,17 @@ impl<P: OcpProblem + ?Sized> OcpProblem for Restoration<'_, P> {
     ) -> Result<bool, EvalError> {
         self.inner.add_dynamics_hessian(k, x, u, m, hess)
     }
+    fn dynamics_with_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        next: &mut [f64],
+        jac: &mut [f64],
+        hess: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        self.inner
+            .dynamics_with_hessian(k, x, u, m, next, jac, hess)
+    }
 }

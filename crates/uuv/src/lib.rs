@@ -22,5 +22,6 @@ pub use params::{
 };
 pub use real::Real;
 pub use rk4::{
-    interval, interval_hessian, interval_jacobian, interval_jacobian_hessian, IntervalJacobian,
+    interval, interval_hessian, interval_jacobian, interval_jacobian_hessian, IntervalHessian,
+    IntervalJacobian,
 };

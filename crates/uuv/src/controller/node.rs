@@ -39,6 +39,23 @@ pub(crate) struct Pose {
     pub smooth_abs: [f64; 6],
 }
 
+impl Pose {
+    /// All zero (storage before the first evaluation).
+    pub const ZERO: Pose = Pose {
+        sin: [0.0; 3],
+        cos: [0.0; 3],
+        tan_pitch: 0.0,
+        sec_pitch: 0.0,
+        alpha: 0.0,
+        beta: 0.0,
+        rotation: [[0.0; 3]; 3],
+        world_velocity: [0.0; 3],
+        twist: [0.0; 6],
+        momentum: [0.0; 6],
+        smooth_abs: [0.0; 6],
+    };
+}
+
 /// h(z, u) (Eq. 15) with the thrust acceleration `acc` = M⁻¹B_T u, and the intermediates.
 #[inline(always)]
 fn evaluate(d: &ControllerDynamics, z: &[f64; 12], acc: &[f64; 6]) -> ([f64; 12], Pose) {
@@ -149,6 +166,17 @@ pub(crate) fn skew(a: &[f64; 3]) -> [[f64; 3]; 3] {
 }
 
 impl Node {
+    /// All zero (storage before the first evaluation).
+    pub const ZERO: Node = Node {
+        rate: [0.0; 12],
+        pose: Pose::ZERO,
+        position_angle: [[0.0; 3]; 3],
+        euler_angle: [[0.0; 2]; 3],
+        euler_rate: [[0.0; 3]; 3],
+        twist_angle: [[0.0; 2]; 6],
+        twist_twist: [[0.0; 6]; 6],
+    };
+
     /// Evaluate h and ∂h/∂z at `z` with `acc` = M⁻¹B_T u, in place (a node is 1 KB).
     #[inline(always)]
     pub(crate) fn set(&mut self, d: &ControllerDynamics, z: &[f64; 12], acc: &[f64; 6]) {

@@ -22,6 +22,31 @@ type Sensitivity = [Lanes; 12];
 /// ∂(angles, twist)/∂w of a node input: rows 3..12 of its state sensitivity.
 type InputSensitivity = [Lanes; 9];
 
+/// a·b + c, fused where the CPU has FMA (the bodies are compiled once per flavour).
+trait MulAdd {
+    fn mul_add(a: f64, b: f64, c: f64) -> f64;
+}
+
+/// a·b + c with two roundings (any CPU).
+struct Plain;
+impl MulAdd for Plain {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a * b + c
+    }
+}
+
+/// a·b + c with one rounding: only used in functions compiled with the `fma` feature.
+#[cfg(target_arch = "x86_64")]
+struct Fused;
+#[cfg(target_arch = "x86_64")]
+impl MulAdd for Fused {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a.mul_add(b, c)
+    }
+}
+
 /// Substeps whose nodes one Hessian pass keeps (more are swept in blocks of this many).
 const BLOCK: usize = 4;
 const ZERO: Lanes = [0.0; 16];
@@ -44,80 +69,100 @@ fn thrust_lanes(d: &ControllerDynamics) -> [Lanes; 6] {
     t
 }
 
+/// out = Σ_j c_j · rows[j] over one 16-lane row (the inner kernel of every product here).
+#[inline(always)]
+fn combine<M: MulAdd, const K: usize>(
+    init: &Lanes,
+    coef: [f64; K],
+    rows: [&Lanes; K],
+    out: &mut Lanes,
+) {
+    for l in 0..16 {
+        let mut acc = init[l];
+        for j in 0..K {
+            acc = M::mul_add(coef[j], rows[j][l], acc);
+        }
+        out[l] = acc;
+    }
+}
+
 /// dK = A_c X + [0 | B_c] for a node, using A_c's zero blocks.
 #[inline(always)]
-fn node_sensitivity(node: &Node, x: &InputSensitivity, thrust: &[Lanes; 6], out: &mut Sensitivity) {
+fn node_sensitivity<M: MulAdd>(
+    node: &Node,
+    x: &InputSensitivity,
+    thrust: &[Lanes; 6],
+    out: &mut Sensitivity,
+) {
     let pa = &node.position_angle;
     let r = &node.pose.rotation;
     for i in 0..3 {
         let (p, ri) = (&pa[i], &r[i]);
-        for k in 0..16 {
-            out[i][k] = p[0] * x[0][k]
-                + p[1] * x[1][k]
-                + p[2] * x[2][k]
-                + ri[0] * x[3][k]
-                + ri[1] * x[4][k]
-                + ri[2] * x[5][k];
-        }
+        combine::<M, 6>(
+            &ZERO,
+            [p[0], p[1], p[2], ri[0], ri[1], ri[2]],
+            [&x[0], &x[1], &x[2], &x[3], &x[4], &x[5]],
+            &mut out[i],
+        );
     }
     let ea = &node.euler_angle;
     let t = &node.euler_rate;
-    for k in 0..16 {
-        out[3][k] = ea[0][0] * x[0][k]
-            + ea[0][1] * x[1][k]
-            + x[6][k]
-            + t[0][1] * x[7][k]
-            + t[0][2] * x[8][k];
-        out[4][k] = ea[1][0] * x[0][k] + t[1][1] * x[7][k] + t[1][2] * x[8][k];
-        out[5][k] = ea[2][0] * x[0][k] + ea[2][1] * x[1][k] + t[2][1] * x[7][k] + t[2][2] * x[8][k];
-    }
+    combine::<M, 4>(
+        &x[6],
+        [ea[0][0], ea[0][1], t[0][1], t[0][2]],
+        [&x[0], &x[1], &x[7], &x[8]],
+        &mut out[3],
+    );
+    combine::<M, 3>(
+        &ZERO,
+        [ea[1][0], t[1][1], t[1][2]],
+        [&x[0], &x[7], &x[8]],
+        &mut out[4],
+    );
+    combine::<M, 4>(
+        &ZERO,
+        [ea[2][0], ea[2][1], t[2][1], t[2][2]],
+        [&x[0], &x[1], &x[7], &x[8]],
+        &mut out[5],
+    );
     for i in 0..6 {
-        let (ta, tt, b) = (&node.twist_angle[i], &node.twist_twist[i], &thrust[i]);
-        for k in 0..16 {
-            out[6 + i][k] = b[k]
-                + ta[0] * x[0][k]
-                + ta[1] * x[1][k]
-                + tt[0] * x[3][k]
-                + tt[1] * x[4][k]
-                + tt[2] * x[5][k]
-                + tt[3] * x[6][k]
-                + tt[4] * x[7][k]
-                + tt[5] * x[8][k];
-        }
+        let (ta, tt) = (&node.twist_angle[i], &node.twist_twist[i]);
+        combine::<M, 8>(
+            &thrust[i],
+            [ta[0], ta[1], tt[0], tt[1], tt[2], tt[3], tt[4], tt[5]],
+            [&x[0], &x[1], &x[3], &x[4], &x[5], &x[6], &x[7], &x[8]],
+            &mut out[6 + i],
+        );
     }
 }
 
 /// The next node's input sensitivity, S[3..12] + c dK[3..12].
 #[inline(always)]
-fn next_input(s: &Sensitivity, dk: &Sensitivity, c: f64, out: &mut InputSensitivity) {
+fn next_input<M: MulAdd>(s: &Sensitivity, dk: &Sensitivity, c: f64, out: &mut InputSensitivity) {
     for r in 0..9 {
-        for k in 0..16 {
-            out[r][k] = s[3 + r][k] + dk[3 + r][k] * c;
-        }
+        combine::<M, 1>(&s[3 + r], [c], [&dk[3 + r]], &mut out[r]);
     }
 }
 
 /// Storage of one RK4 step's four nodes: h and A_c, the input sensitivities X_j, and dK_j.
-/// Filled in place (a node is 1 KB, a sensitivity 1.5 KB): no copies, no zeroing per node.
+/// Filled in place: every field is written before it is read, so a [`Tape`] is reused
+/// across calls without zeroing.
+#[derive(Clone, Copy)]
 struct Nodes {
     node: [Node; 4],
     input: [InputSensitivity; 4],
     dk: [Sensitivity; 4],
 }
 
-impl Nodes {
-    fn new() -> Self {
-        Nodes {
-            node: [Node::default(); 4],
-            input: [[ZERO; 9]; 4],
-            dk: [[ZERO; 12]; 4],
-        }
-    }
-}
+const EMPTY_NODES: Nodes = Nodes {
+    node: [Node::ZERO; 4],
+    input: [[ZERO; 9]; 4],
+    dk: [[ZERO; 12]; 4],
+};
 
 /// One RK4 step of size h of the state and its sensitivity (Eq. 17), its nodes left in `w`.
 #[inline(always)]
-fn substep(
+fn substep<M: MulAdd>(
     d: &ControllerDynamics,
     acc: &[f64; 6],
     thrust: &[Lanes; 6],
@@ -133,9 +178,11 @@ fn substep(
     let mut z = *x;
     for j in 0..4 {
         w.node[j].set(d, &z, acc);
-        node_sensitivity(&w.node[j], &w.input[j], thrust, &mut w.dk[j]);
+        node_sensitivity::<M>(&w.node[j], &w.input[j], thrust, &mut w.dk[j]);
         if j < 3 {
-            next_input(s, &w.dk[j], ahead[j], &mut w.input[j + 1]);
+            let (before, after) = w.input.split_at_mut(j + 1);
+            let _ = before;
+            next_input::<M>(s, &w.dk[j], ahead[j], &mut after[0]);
             let rate = &w.node[j].rate;
             for i in 0..12 {
                 z[i] = x[i] + rate[i] * ahead[j];
@@ -148,11 +195,16 @@ fn substep(
     for i in 0..12 {
         x[i] += (n1.rate[i] + n2.rate[i] * 2.0 + n3.rate[i] * 2.0 + n4.rate[i]) * sixth;
     }
+    let third = h / 3.0;
     let [k1, k2, k3, k4] = &w.dk;
     for i in 0..12 {
-        for k in 0..16 {
-            s[i][k] += (k1[i][k] + k2[i][k] * 2.0 + k3[i][k] * 2.0 + k4[i][k]) * sixth;
-        }
+        let si = s[i];
+        combine::<M, 4>(
+            &si,
+            [sixth, third, third, sixth],
+            [&k1[i], &k2[i], &k3[i], &k4[i]],
+            &mut s[i],
+        );
     }
 }
 
@@ -173,37 +225,35 @@ fn assemble(x: &[f64; 12], s: &Sensitivity) -> IntervalJacobian {
     IntervalJacobian { x_next: *x, a, b }
 }
 
-/// hess += X̃ᵀ H X̃ over the 15 directions (the upper triangle, by 4-lane blocks).
+/// hess += X̃ᵀ H X̃ over the 15 directions (all of it; the upper triangle is read at the end).
 #[inline(always)]
-fn contract(hess: &mut [Lanes; 15], x: &InputSensitivity, h: &[[f64; 9]; 9], y: &mut [Lanes; 9]) {
+fn contract<M: MulAdd>(
+    hess: &mut [Lanes; 16],
+    x: &InputSensitivity,
+    h: &[[f64; 9]; 9],
+    y: &mut [Lanes; 9],
+) {
+    let rows = [
+        &x[0], &x[1], &x[2], &x[3], &x[4], &x[5], &x[6], &x[7], &x[8],
+    ];
     for i in 0..9 {
-        let hi = &h[i];
-        for k in 0..16 {
-            y[i][k] = hi[0] * x[0][k]
-                + hi[1] * x[1][k]
-                + hi[2] * x[2][k]
-                + hi[3] * x[3][k]
-                + hi[4] * x[4][k]
-                + hi[5] * x[5][k]
-                + hi[6] * x[6][k]
-                + hi[7] * x[7][k]
-                + hi[8] * x[8][k];
-        }
+        combine::<M, 9>(&ZERO, h[i], rows, &mut y[i]);
     }
-    for (c, row) in hess.iter_mut().enumerate() {
-        let xc: [f64; 9] = core::array::from_fn(|i| x[i][c]);
-        // lanes below the diagonal's 4-lane block are not needed (mirrored at the end)
-        for k in (c / 4) * 4..16 {
-            row[k] += xc[0] * y[0][k]
-                + xc[1] * y[1][k]
-                + xc[2] * y[2][k]
-                + xc[3] * y[3][k]
-                + xc[4] * y[4][k]
-                + xc[5] * y[5][k]
-                + xc[6] * y[6][k]
-                + xc[7] * y[7][k]
-                + xc[8] * y[8][k];
+    // two rows of 16 lanes at a time, the direction i outermost: eight independent FMA
+    // chains (FMA latency, not width, bounds a single nine-deep chain per 4-lane block)
+    for c in (0..16).step_by(2) {
+        let mut a0 = hess[c];
+        let mut a1 = hess[c + 1];
+        for i in 0..9 {
+            let (p, q) = (x[i][c], x[i][c + 1]);
+            let yi = &y[i];
+            for l in 0..16 {
+                a0[l] = M::mul_add(p, yi[l], a0[l]);
+                a1[l] = M::mul_add(q, yi[l], a1[l]);
+            }
         }
+        hess[c] = a0;
+        hess[c + 1] = a1;
     }
 }
 
@@ -230,13 +280,41 @@ fn interval_body(
     xk
 }
 
+/// Kept nodes of up to `BLOCK` RK4 steps for the backward sweep, and the contraction's
+/// scratch: 64 KB, one per thread, reused by every call (never zeroed again).
+struct Tape {
+    steps: [Nodes; BLOCK],
+    y: [Lanes; 9],
+}
+
+thread_local! {
+    static TAPE: core::cell::RefCell<Box<Tape>> = core::cell::RefCell::new(Box::new(Tape {
+        steps: [EMPTY_NODES; BLOCK],
+        y: [ZERO; 9],
+    }));
+}
+
+/// Run `f` with this thread's tape (a fresh one if it is in use, which cannot happen
+/// unless `f` itself calls back in).
 #[inline(always)]
-fn jacobian_body(
+fn with_tape<R>(f: impl FnOnce(&mut Tape) -> R) -> R {
+    TAPE.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut tape) => f(&mut tape),
+        Err(_) => f(&mut Box::new(Tape {
+            steps: [EMPTY_NODES; BLOCK],
+            y: [ZERO; 9],
+        })),
+    })
+}
+
+#[inline(always)]
+fn jacobian_body<M: MulAdd>(
     d: &ControllerDynamics,
     x: &[f64; 12],
     u: &[f64; 6],
     dt: f64,
     n: usize,
+    tape: &mut Tape,
 ) -> IntervalJacobian {
     let n = n.max(1);
     let h = dt / n as f64;
@@ -244,27 +322,21 @@ fn jacobian_body(
     let thrust = thrust_lanes(d);
     let mut xk = *x;
     let mut s = seed();
-    let mut w = Nodes::new();
     for _ in 0..n {
-        substep(d, &acc, &thrust, h, &mut xk, &mut s, &mut w);
+        substep::<M>(d, &acc, &thrust, h, &mut xk, &mut s, &mut tape.steps[0]);
     }
     assemble(&xk, &s)
 }
 
-/// Kept nodes of up to `BLOCK` RK4 steps for the backward sweep.
-struct Tape {
-    steps: [Nodes; BLOCK],
-    y: [Lanes; 9],
-}
-
 #[inline(always)]
-fn jacobian_hessian_body(
+fn jacobian_hessian_body<M: MulAdd>(
     d: &ControllerDynamics,
     x: &[f64; 12],
     u: &[f64; 6],
     dt: f64,
     n: usize,
     lambda: &[f64; 12],
+    tape: &mut Tape,
 ) -> (IntervalJacobian, SMatrix<f64, 18, 18>) {
     let n = n.max(1);
     let h = dt / n as f64;
@@ -273,11 +345,7 @@ fn jacobian_hessian_body(
     // ∂x_{s+1}/∂k_j = b_j, x_j = x_s + c_j k_{j−1}
     let b = [h / 6.0, h / 3.0, h / 3.0, h / 6.0];
     let c = [0.0, h * 0.5, h * 0.5, h];
-    let mut tape = Tape {
-        steps: [Nodes::new(), Nodes::new(), Nodes::new(), Nodes::new()],
-        y: [ZERO; 9],
-    };
-    let mut hess = [ZERO; 15];
+    let mut hess = [ZERO; 16];
     let mut adj = *lambda;
     let mut jacobian = None;
     let blocks = n.div_ceil(BLOCK);
@@ -288,16 +356,17 @@ fn jacobian_hessian_body(
         let mut xk = *x;
         let mut s = seed();
         for _ in 0..first {
-            substep(d, &acc, &thrust, h, &mut xk, &mut s, &mut tape.steps[0]);
+            substep::<M>(d, &acc, &thrust, h, &mut xk, &mut s, &mut tape.steps[0]);
         }
         for step in tape.steps[..count].iter_mut() {
-            substep(d, &acc, &thrust, h, &mut xk, &mut s, step);
+            substep::<M>(d, &acc, &thrust, h, &mut xk, &mut s, step);
         }
         if jacobian.is_none() {
             jacobian = Some(assemble(&xk, &s));
         }
         // backward through the block
-        for step in tape.steps[..count].iter().rev() {
+        let Tape { steps, y } = &mut *tape;
+        for step in steps[..count].iter().rev() {
             let mut next_input_adj = [0.0; 9];
             let mut sum = [0.0; 9];
             for j in (0..4).rev() {
@@ -308,7 +377,7 @@ fn jacobian_hessian_body(
                     mu[i] = b[j] * adj[i] + c_next * ahead;
                 }
                 let (grad, curv) = curvature(d, &step.node[j], &mu);
-                contract(&mut hess, &step.input[j], &curv, &mut tape.y);
+                contract::<M>(&mut hess, &step.input[j], &curv, y);
                 next_input_adj = grad;
                 for i in 0..9 {
                     sum[i] += grad[i];
@@ -326,21 +395,24 @@ fn jacobian_hessian_body(
             out[(3 + k, 3 + r)] = hess[r][k];
         }
     }
-    let jacobian = jacobian.unwrap_or_else(|| jacobian_body(d, x, u, dt, n));
+    let jacobian = match jacobian {
+        Some(j) => j,
+        None => jacobian_body::<M>(d, x, u, dt, n, tape),
+    };
     (jacobian, out)
 }
 
 #[cfg(target_arch = "x86_64")]
-fn has_avx2() -> bool {
-    std::arch::is_x86_feature_detected!("avx2")
+fn has_avx2_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
 }
 
-/// The same bodies compiled for 4-wide vectors (selected at run time).
+/// The same bodies compiled for 4-wide vectors and fused multiply–add (chosen at run time).
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use super::*;
 
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     pub(super) unsafe fn interval(
         d: &ControllerDynamics,
         x: &[f64; 12],
@@ -351,18 +423,19 @@ mod avx2 {
         interval_body(d, x, u, dt, n)
     }
 
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     pub(super) unsafe fn jacobian(
         d: &ControllerDynamics,
         x: &[f64; 12],
         u: &[f64; 6],
         dt: f64,
         n: usize,
+        tape: &mut Tape,
     ) -> IntervalJacobian {
-        jacobian_body(d, x, u, dt, n)
+        jacobian_body::<Fused>(d, x, u, dt, n, tape)
     }
 
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     pub(super) unsafe fn jacobian_hessian(
         d: &ControllerDynamics,
         x: &[f64; 12],
@@ -370,8 +443,9 @@ mod avx2 {
         dt: f64,
         n: usize,
         lambda: &[f64; 12],
+        tape: &mut Tape,
     ) -> (IntervalJacobian, SMatrix<f64, 18, 18>) {
-        jacobian_hessian_body(d, x, u, dt, n, lambda)
+        jacobian_hessian_body::<Fused>(d, x, u, dt, n, lambda, tape)
     }
 }
 
@@ -384,8 +458,8 @@ pub(crate) fn interval(
     n: usize,
 ) -> [f64; 12] {
     #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
-        // SAFETY: the CPU has the feature the function is compiled for.
+    if has_avx2_fma() {
+        // SAFETY: the CPU has the features the function is compiled for.
         return unsafe { avx2::interval(d, x, u, dt, n) };
     }
     interval_body(d, x, u, dt, n)
@@ -399,12 +473,14 @@ pub(crate) fn jacobian(
     dt: f64,
     n: usize,
 ) -> IntervalJacobian {
-    #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
-        // SAFETY: the CPU has the feature the function is compiled for.
-        return unsafe { avx2::jacobian(d, x, u, dt, n) };
-    }
-    jacobian_body(d, x, u, dt, n)
+    with_tape(|tape| {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { avx2::jacobian(d, x, u, dt, n, tape) };
+        }
+        jacobian_body::<Plain>(d, x, u, dt, n, tape)
+    })
 }
 
 /// F(x, u), its Jacobians and ∇²(λᵀF) from one forward pass.
@@ -416,10 +492,12 @@ pub(crate) fn jacobian_hessian(
     n: usize,
     lambda: &[f64; 12],
 ) -> (IntervalJacobian, SMatrix<f64, 18, 18>) {
-    #[cfg(target_arch = "x86_64")]
-    if has_avx2() {
-        // SAFETY: the CPU has the feature the function is compiled for.
-        return unsafe { avx2::jacobian_hessian(d, x, u, dt, n, lambda) };
-    }
-    jacobian_hessian_body(d, x, u, dt, n, lambda)
+    with_tape(|tape| {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { avx2::jacobian_hessian(d, x, u, dt, n, lambda, tape) };
+        }
+        jacobian_hessian_body::<Plain>(d, x, u, dt, n, lambda, tape)
+    })
 }

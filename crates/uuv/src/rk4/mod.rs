@@ -8,6 +8,9 @@ mod jacobian;
 
 pub use jacobian::IntervalJacobian;
 
+/// ∇²_{(x,u)}(λᵀF) of a shooting interval, 18×18 in the order (x, u).
+pub type IntervalHessian = SMatrix<f64, 18, 18>;
+
 use crate::real::build;
 use crate::{Model, Real};
 use nalgebra::SMatrix;
