@@ -101,6 +101,24 @@ pub fn write_run(dir: &Path, out: &RunOutput) -> Result<(), CliError> {
     std::fs::rename(&tmp, &path).map_err(|e| CliError::context(path.display(), e))
 }
 
+/// Write the run as MCAP to `path` (its folder created), rotor speeds with `params`' C_T.
+pub fn write_run_mcap(
+    path: &Path,
+    out: &RunOutput,
+    params: &VehicleParams,
+) -> Result<(), CliError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| CliError::context(dir.display(), e))?;
+    }
+    let options = sim::record::RecorderOptions {
+        rotor_coefficient: Some(params.thrusters.rotor_coefficient),
+        ..Default::default()
+    };
+    closed_loop::write_mcap(path, &out.rows, options)
+        .map_err(|e| CliError::context(path.display(), e))?;
+    Ok(())
+}
+
 /// `eompc simulate --controller <variant>`.
 pub fn simulate(args: &Args) -> Result<(), CliError> {
     let variant = args.controller.variant().expect("a controller");
@@ -144,6 +162,9 @@ pub fn simulate(args: &Args) -> Result<(), CliError> {
     if let Some(dir) = &args.out {
         write_run(dir, &out)?;
     }
+    if let Some(path) = &args.mcap {
+        write_run_mcap(path, &out, &params)?;
+    }
     let m = &out.metrics;
     if args.json {
         println!(
@@ -168,6 +189,9 @@ pub fn simulate(args: &Args) -> Result<(), CliError> {
         );
         if let Some(dir) = &args.out {
             println!("wrote {}/log.csv and metrics.json", dir.display());
+        }
+        if let Some(path) = &args.mcap {
+            println!("wrote {}", path.display());
         }
     }
     Ok(())

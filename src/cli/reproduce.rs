@@ -12,7 +12,9 @@ use sim::closed_loop::{self, Metrics, Policy, RunOutput, Scenario};
 use sim::current::OceanCurrent;
 use sim::plant::PlantConfig;
 
-use super::closed_loop::{controller_config, load_trajectory, progress_bar, write_run};
+use super::closed_loop::{
+    controller_config, load_trajectory, progress_bar, write_run, write_run_mcap,
+};
 use super::CliError;
 
 /// Arguments of `eompc reproduce`.
@@ -47,6 +49,9 @@ pub struct Args {
     /// Show progress (default: when standard error is a terminal).
     #[arg(long)]
     pub progress: bool,
+    /// Also record each run as `run.mcap` in its folder (ROS 2 messages: Foxglove, `ros2 bag`).
+    #[arg(long)]
+    pub mcap: bool,
 }
 
 /// One object of `summary.json`.
@@ -181,7 +186,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
             .expect("finite")
     });
     for r in &runs {
-        write_run(&run_dir(&args.out, r.variant, r.current_mps), &r.output)?;
+        let dir = run_dir(&args.out, r.variant, r.current_mps);
+        write_run(&dir, &r.output)?;
+        if args.mcap {
+            write_run_mcap(&dir.join("run.mcap"), &r.output, &params)?;
+        }
     }
     let summary: Vec<SummaryEntry> = runs
         .iter()

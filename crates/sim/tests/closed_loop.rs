@@ -218,3 +218,69 @@ fn metrics_on_a_hand_made_log() {
     );
     assert!(mean_absolute_error(std::iter::empty()).is_nan());
 }
+
+/// A run's log written as MCAP: every row's state, reference and command, and the
+/// diagnostics of the control steps only, at the rows' times.
+#[test]
+fn a_log_written_as_mcap_reads_back() {
+    use rosmsg::{DiagnosticArray, Float64MultiArray, Message, Odometry};
+    let mut rows: Vec<LogRow> = (0..6).map(|k| row(0.2 * k as f64, 0.1, 50.0)).collect();
+    for (k, r) in rows.iter_mut().enumerate() {
+        r.state[0] = 30.0 + k as f64;
+        r.reference[0] = 31.0 + k as f64;
+        r.command = [10.0 * k as f64, -5.0, 0.0, 1.0, 2.0, 3.0];
+    }
+    rows[3].status = None; // a row between control steps
+    rows[4].status = Some(StepStatus::Failed);
+    let dir = std::env::temp_dir().join(format!("eompc-log-mcap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("run.mcap");
+    let written =
+        sim::closed_loop::write_mcap(&path, &rows, sim::record::RecorderOptions::default())
+            .unwrap();
+    assert_eq!(written, path);
+    let bytes = std::fs::read(&path).unwrap();
+    let mut counts = std::collections::BTreeMap::<String, usize>::new();
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        let k = (m.log_time as f64 * 1e-9 / 0.2).round() as usize;
+        *counts.entry(m.channel.topic.clone()).or_default() += 1;
+        match m.channel.topic.as_str() {
+            "/rexrov2/pose_gt" => {
+                let o = Odometry::from_cdr(&m.data).unwrap();
+                let back = rosmsg::state_from_odometry(&o, Some(0.0), 1e-9)
+                    .unwrap()
+                    .state;
+                assert!((back[0] - rows[k].state[0]).abs() < 1e-12);
+            }
+            "/rexrov2/eompc/reference" => {
+                let o = Odometry::from_cdr(&m.data).unwrap();
+                let back = rosmsg::state_from_odometry(&o, Some(0.0), 1e-9)
+                    .unwrap()
+                    .state;
+                assert!((back[0] - rows[k].reference[0]).abs() < 1e-12);
+            }
+            "/rexrov2/eompc/thrust" => {
+                let a = Float64MultiArray::from_cdr(&m.data).unwrap();
+                assert_eq!(a.data, rows[k].command.to_vec());
+            }
+            "/rexrov2/eompc/diagnostics" => {
+                assert_ne!(k, 3, "no diagnostics between control steps");
+                let d = DiagnosticArray::from_cdr(&m.data).unwrap();
+                let s = &d.status[0];
+                assert_eq!(
+                    s.value("iterations"),
+                    Some(rows[k].iterations.to_string().as_str())
+                );
+                // a failed step is a warning, a solved one OK
+                assert_eq!(s.level == rosmsg::Level::Ok as u8, k != 4, "step {k}");
+            }
+            _ => {}
+        }
+    }
+    assert_eq!(counts["/rexrov2/pose_gt"], 6);
+    assert_eq!(counts["/rexrov2/eompc/thrust"], 6);
+    assert_eq!(counts["/rexrov2/thrusters/id_0/input"], 6);
+    assert_eq!(counts["/rexrov2/eompc/diagnostics"], 5);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -153,3 +153,37 @@ fn num(v: f64) -> String {
         String::new()
     }
 }
+
+/// Write the log as MCAP in the ROS 2 profile ([`crate::record`]): per row the measured state
+/// (`pose_gt`), the reference (`eompc/reference`) and the command (`eompc/thrust` and the
+/// thruster inputs as rotor speeds); per control step the diagnostics (`eompc/diagnostics`:
+/// status, iterations, solve time, p(f_T, ν), thruster power, energy). The file appears
+/// only when complete (written as `<path>.partial`, then renamed).
+pub fn write_mcap(
+    path: &Path,
+    rows: &[LogRow],
+    options: crate::record::RecorderOptions,
+) -> Result<std::path::PathBuf, crate::record::RecordError> {
+    use crate::record::{CycleDiagnostics, McapRecorder};
+    let mut rec = McapRecorder::create_with(path, options)?;
+    for row in rows {
+        rec.record_odometry(row.t, &row.state)?;
+        rec.record_reference(row.t, &row.reference)?;
+        rec.record_thrust(row.t, &row.command)?;
+        if let Some(status) = row.status {
+            rec.record_diagnostics(
+                row.t,
+                &CycleDiagnostics {
+                    status: row.solver_status.clone(),
+                    iterations: row.iterations,
+                    solve_time_us: row.solve_time_us,
+                    system_power_w: row.system_power_w,
+                    thruster_power_w: row.total_power_w,
+                    energy_wh: row.energy_wh,
+                    ok: status == StepStatus::Solved,
+                },
+            )?;
+        }
+    }
+    rec.finish()
+}

@@ -5,6 +5,6 @@ mod log;
 mod metrics;
 mod runner;
 
-pub use log::{write_csv, LogRow};
+pub use log::{write_csv, write_mcap, LogRow};
 pub use metrics::{angle_difference, compute_metrics, mean_absolute_error, Metrics};
 pub use runner::{run, Delay, Policy, RunError, RunOutput, Scenario};
