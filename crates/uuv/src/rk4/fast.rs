@@ -225,7 +225,8 @@ fn assemble(x: &[f64; 12], s: &Sensitivity) -> IntervalJacobian {
     IntervalJacobian { x_next: *x, a, b }
 }
 
-/// hess += X̃ᵀ H X̃ over the 15 directions (all of it; the upper triangle is read at the end).
+/// hess += X̃ᵀ H X̃ over the 15 directions: the 4-lane blocks on and above the diagonal (the
+/// upper triangle is all that is read at the end).
 #[inline(always)]
 fn contract<M: MulAdd>(
     hess: &mut [Lanes; 16],
@@ -233,27 +234,44 @@ fn contract<M: MulAdd>(
     h: &[[f64; 9]; 9],
     y: &mut [Lanes; 9],
 ) {
-    let rows = [
-        &x[0], &x[1], &x[2], &x[3], &x[4], &x[5], &x[6], &x[7], &x[8],
-    ];
-    for i in 0..9 {
-        combine::<M, 9>(&ZERO, h[i], rows, &mut y[i]);
-    }
-    // two rows of 16 lanes at a time, the direction i outermost: eight independent FMA
-    // chains (FMA latency, not width, bounds a single nine-deep chain per 4-lane block)
-    for c in (0..16).step_by(2) {
-        let mut a0 = hess[c];
-        let mut a1 = hess[c + 1];
-        for i in 0..9 {
-            let (p, q) = (x[i][c], x[i][c + 1]);
-            let yi = &y[i];
-            for l in 0..16 {
-                a0[l] = M::mul_add(p, yi[l], a0[l]);
-                a1[l] = M::mul_add(q, yi[l], a1[l]);
+    // y = H X by 4-lane blocks, all nine rows at once: nine independent FMA chains
+    for l0 in (0..16).step_by(4) {
+        let mut acc = [[0.0; 4]; 9];
+        for k in 0..9 {
+            let xv: [f64; 4] = core::array::from_fn(|l| x[k][l0 + l]);
+            for i in 0..9 {
+                let hik = h[i][k];
+                for l in 0..4 {
+                    acc[i][l] = M::mul_add(hik, xv[l], acc[i][l]);
+                }
             }
         }
-        hess[c] = a0;
-        hess[c + 1] = a1;
+        for i in 0..9 {
+            y[i][l0..l0 + 4].copy_from_slice(&acc[i]);
+        }
+    }
+    // 4×4 register blocks on and above the diagonal (the rest is mirrored at the end):
+    // 16 independent FMA chains per block, ten blocks instead of sixteen
+    for rb in 0..4 {
+        for lb in rb..4 {
+            let (r0, l0) = (4 * rb, 4 * lb);
+            let mut acc = [[0.0; 4]; 4];
+            for r in 0..4 {
+                acc[r].copy_from_slice(&hess[r0 + r][l0..l0 + 4]);
+            }
+            for i in 0..9 {
+                let yv: [f64; 4] = core::array::from_fn(|l| y[i][l0 + l]);
+                for r in 0..4 {
+                    let p = x[i][r0 + r];
+                    for l in 0..4 {
+                        acc[r][l] = M::mul_add(p, yv[l], acc[r][l]);
+                    }
+                }
+            }
+            for r in 0..4 {
+                hess[r0 + r][l0..l0 + 4].copy_from_slice(&acc[r]);
+            }
+        }
     }
 }
 
