@@ -8,6 +8,7 @@ pub mod case;
 pub mod config;
 pub mod controller;
 pub mod formulation;
+mod interval_cache;
 pub mod mpc_solver;
 pub mod nlp;
 pub mod variant;

@@ -10,8 +10,12 @@
 //! The carried part is copied by the dynamics, so the solver sees an ordinary OCP whose
 //! stage dimensions differ (12 or 18 states, 6 or 0 inputs).
 
+use std::cell::RefCell;
+
 use ocp::{EvalError, OcpProblem, StageDims};
 use uuv::Model;
+
+use crate::interval_cache::IntervalCache;
 
 use crate::formulation::{Formulation, FormulationError, RateReference, Terminal};
 
@@ -50,6 +54,9 @@ pub struct MpcNlp {
     f_prev: [f64; NU],
     state_relax: f64,
     thrust_bound: f64,
+    /// The intervals' derivatives of the latest evaluations, reused when a warm start meets
+    /// the same inputs again ([`IntervalCache`]).
+    cache: RefCell<IntervalCache>,
 }
 
 impl MpcNlp {
@@ -118,6 +125,7 @@ impl MpcNlp {
             thrust_bound,
             b_t,
             model,
+            cache: RefCell::new(IntervalCache::new(2 * np)),
             form,
         })
     }
@@ -248,6 +256,22 @@ impl MpcNlp {
         }
     }
 
+    fn interval_jacobian_hessian(
+        &self,
+        zeta: &[f64; NX],
+        f: &[f64; NU],
+        lambda: &[f64; NX],
+    ) -> (uuv::IntervalJacobian, uuv::IntervalHessian) {
+        let (dt, n) = (self.form.interval, self.form.substeps);
+        uuv::interval_jacobian_hessian(&self.model, zeta, f, dt, n, lambda)
+    }
+
+    /// Lookups and hits of the interval memo since the NLP was built.
+    pub fn interval_cache_stats(&self) -> (u64, u64) {
+        let c = self.cache.borrow();
+        (c.lookups, c.hits)
+    }
+
     /// The carried thrust of an augmented next stage, then a finiteness check of x_{k+1}.
     fn finish_next(&self, k: usize, f: &[f64; NU], next: &mut [f64]) -> Result<(), EvalError> {
         let nxn = self.stages[k + 1].nx;
@@ -330,8 +354,15 @@ impl OcpProblem for MpcNlp {
                 next[..NX].copy_from_slice(&xn);
             }
             Some(jac) => {
-                let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
-                self.write_interval_jacobian(k, &ij, next, jac);
+                let mut cache = self.cache.borrow_mut();
+                match cache.jacobian(&zeta, &f) {
+                    Some(ij) => self.write_interval_jacobian(k, ij, next, jac),
+                    None => {
+                        let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
+                        self.write_interval_jacobian(k, &ij, next, jac);
+                        cache.store(&zeta, &f, None, &ij, None);
+                    }
+                }
             }
         }
         self.finish_next(k, &f, next)
@@ -349,16 +380,20 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let (ij, h) = uuv::interval_jacobian_hessian(
-            &self.model,
-            &zeta,
-            &f,
-            self.form.interval,
-            self.form.substeps,
-            &lambda,
-        );
-        self.write_interval_jacobian(k, &ij, next, jac);
-        self.add_interval_hessian(k, &h, hess);
+        let mut cache = self.cache.borrow_mut();
+        match cache.jacobian_hessian(&zeta, &f, &lambda) {
+            Some((ij, h)) => {
+                self.write_interval_jacobian(k, ij, next, jac);
+                self.add_interval_hessian(k, h, hess);
+            }
+            None => {
+                let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
+                self.write_interval_jacobian(k, &ij, next, jac);
+                self.add_interval_hessian(k, &h, hess);
+                cache.store(&zeta, &f, Some(&lambda), &ij, Some(&h));
+            }
+        }
+        drop(cache);
         self.finish_next(k, &f, next)?;
         Ok(true)
     }
@@ -547,15 +582,16 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let h = uuv::interval_hessian(
-            &self.model,
-            &zeta,
-            &f,
-            self.form.interval,
-            self.form.substeps,
-            &lambda,
-        );
-        self.add_interval_hessian(k, &h, hess);
+        let mut cache = self.cache.borrow_mut();
+        match cache.jacobian_hessian(&zeta, &f, &lambda) {
+            Some((_, h)) => self.add_interval_hessian(k, h, hess),
+            None => {
+                // the Jacobian comes with the Hessian's forward pass: keep both
+                let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
+                self.add_interval_hessian(k, &h, hess);
+                cache.store(&zeta, &f, Some(&lambda), &ij, Some(&h));
+            }
+        }
         Ok(true)
     }
 }

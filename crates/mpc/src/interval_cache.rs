@@ -1,0 +1,107 @@
+//! Memo of the shooting intervals' derivatives, keyed by their exact inputs.
+//!
+//! A warm start shifts the previous solution by one stage (Algorithm 6), so the first
+//! evaluation of a solve meets, at stages 1…N−2, exactly the (ζ, f_T, λ) of the previous
+//! solve's last evaluation at stages 2…N−1. Their Jacobians and Hessians are the same
+//! numbers; this memo hands them back instead of recomputing them (the derivatives are
+//! three quarters of a solve's time). A hit needs bit-identical inputs, so it can never
+//! return anything but what the computation would give.
+
+use uuv::{IntervalHessian, IntervalJacobian};
+
+use crate::nlp::{NU, NX};
+
+#[derive(Clone, Debug)]
+struct Entry {
+    zeta: [f64; NX],
+    thrust: [f64; NU],
+    /// The multipliers of `hessian`, if it was computed.
+    lambda: Option<[f64; NX]>,
+    jacobian: IntervalJacobian,
+    hessian: IntervalHessian,
+}
+
+/// The most recent `capacity` interval evaluations (a ring, allocated once).
+#[derive(Clone, Debug)]
+pub(crate) struct IntervalCache {
+    entries: Vec<Entry>,
+    capacity: usize,
+    next: usize,
+    /// Hits and lookups, for the benchmark's breakdown.
+    pub hits: u64,
+    pub lookups: u64,
+}
+
+impl IntervalCache {
+    pub(crate) fn new(capacity: usize) -> Self {
+        IntervalCache {
+            entries: Vec::with_capacity(capacity),
+            capacity: capacity.max(1),
+            next: 0,
+            hits: 0,
+            lookups: 0,
+        }
+    }
+
+    fn find(&self, zeta: &[f64; NX], thrust: &[f64; NU]) -> Option<usize> {
+        // newest first: a shifted stage was evaluated in the last pass
+        let n = self.entries.len();
+        (0..n)
+            .map(|i| (self.next + n - 1 - i) % n)
+            .find(|&i| self.entries[i].zeta == *zeta && self.entries[i].thrust == *thrust)
+    }
+
+    /// The Jacobian at (ζ, f_T), if memoised.
+    pub(crate) fn jacobian(
+        &mut self,
+        zeta: &[f64; NX],
+        thrust: &[f64; NU],
+    ) -> Option<&IntervalJacobian> {
+        self.lookups += 1;
+        let i = self.find(zeta, thrust)?;
+        self.hits += 1;
+        Some(&self.entries[i].jacobian)
+    }
+
+    /// The Jacobian and ∇²(λᵀF) at (ζ, f_T, λ), if memoised.
+    pub(crate) fn jacobian_hessian(
+        &mut self,
+        zeta: &[f64; NX],
+        thrust: &[f64; NU],
+        lambda: &[f64; NX],
+    ) -> Option<(&IntervalJacobian, &IntervalHessian)> {
+        self.lookups += 1;
+        let i = self.find(zeta, thrust)?;
+        let e = &self.entries[i];
+        if e.lambda.as_ref() != Some(lambda) {
+            return None;
+        }
+        self.hits += 1;
+        Some((&e.jacobian, &e.hessian))
+    }
+
+    /// Remember an evaluation (the oldest entry makes room).
+    pub(crate) fn store(
+        &mut self,
+        zeta: &[f64; NX],
+        thrust: &[f64; NU],
+        lambda: Option<&[f64; NX]>,
+        jacobian: &IntervalJacobian,
+        hessian: Option<&IntervalHessian>,
+    ) {
+        let entry = Entry {
+            zeta: *zeta,
+            thrust: *thrust,
+            lambda: lambda.copied(),
+            jacobian: jacobian.clone(),
+            hessian: hessian.copied().unwrap_or_else(IntervalHessian::zeros),
+        };
+        if self.entries.len() < self.capacity {
+            self.entries.push(entry);
+            self.next = self.entries.len() % self.capacity;
+        } else {
+            self.entries[self.next] = entry;
+            self.next = (self.next + 1) % self.capacity;
+        }
+    }
+}
