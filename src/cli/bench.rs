@@ -119,10 +119,10 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         if !a.json {
             println!(
                 "{:8} median {:8.1} µs  p90 {:8.1}  p99 {:8.1}  max {:8.1}  it med {:4.1} max {:3}  fail {}  \
-                 [deriv {:.1} / fact {:.1} / ls {:.1} µs]  E {:.3} Wh  final err {:.4} m",
+                 [deriv {:.1} / fact {:.1} / ls {:.1} µs, memo hits {:.0} %]  E {:.3} Wh  final err {:.4} m",
                 r.variant, r.median_us, r.p90_us, r.p99_us, r.max_us, r.iterations_median, r.iterations_max,
                 r.failures, r.derivatives_median_us, r.factorization_median_us, r.line_search_median_us,
-                r.energy_wh, r.final_position_error_m
+                100.0 * r.interval_memo_hit_rate, r.energy_wh, r.final_position_error_m
             );
         }
         reports.push(r);

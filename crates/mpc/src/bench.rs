@@ -122,6 +122,9 @@ pub struct BenchReport {
     pub final_position_error_m: f64,
     /// Wall time of the whole loop (s).
     pub wall_s: f64,
+    /// Share of the shooting intervals' derivative requests answered by the memo of exact
+    /// inputs (the shifted warm start's stages).
+    pub interval_memo_hit_rate: f64,
     /// The per-step records.
     #[serde(skip)]
     pub records: Vec<BenchStep>,
@@ -229,6 +232,10 @@ pub fn run(
         energy_wh: energy_j / 3600.0,
         final_position_error_m,
         wall_s,
+        interval_memo_hit_rate: {
+            let (lookups, hits) = mpc.nlp().interval_cache_stats();
+            hits as f64 / (lookups.max(1)) as f64
+        },
         records,
     })
 }
