@@ -2,6 +2,8 @@
 //! `uuv` controller model.
 #![deny(missing_docs)]
 #![allow(clippy::needless_range_loop)]
+// `!(v > 0.0)` also rejects NaN, which is the point of those checks.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod bench;
 pub mod case;

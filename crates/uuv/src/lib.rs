@@ -3,6 +3,8 @@
 //! The same model code runs in `f64` (plant, values) and in [`Dual`] numbers (exact first and
 //! second derivatives for the optimiser). Equation numbers refer to the paper (SPEC §2).
 #![deny(missing_docs)]
+// Index loops mirror the equations in the fast kernels; negated comparisons catch NaN.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 mod controller;
 mod dual;

@@ -15,6 +15,7 @@ const REDUCTION_LIMIT: f64 = 1.0e5;
 
 /// sin on [−π/4, π/4] (fdlibm's k_sin with no tail).
 #[inline(always)]
+#[allow(clippy::excessive_precision)] // fdlibm's coefficients, as published
 fn kernel_sin(x: f64) -> f64 {
     const S1: f64 = -1.666_666_666_666_663_243_48e-01;
     const S2: f64 = 8.333_333_333_322_489_461_24e-03;
@@ -31,6 +32,7 @@ fn kernel_sin(x: f64) -> f64 {
 
 /// cos on [−π/4, π/4] (fdlibm's k_cos with no tail).
 #[inline(always)]
+#[allow(clippy::excessive_precision)] // fdlibm's coefficients, as published
 fn kernel_cos(x: f64) -> f64 {
     const C1: f64 = 4.166_666_666_666_660_190_37e-02;
     const C2: f64 = -1.388_888_888_887_410_957_49e-03;
@@ -109,6 +111,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::excessive_precision)] // fdlibm's decimal values, as published
     fn constants_sum_to_half_pi() {
         assert_eq!(PIO2_1 + PIO2_2 + PIO2_3, core::f64::consts::FRAC_PI_2);
         assert!((PIO2_1 - 1.570_796_326_734_125_614_17).abs() < 1e-16);
