@@ -49,6 +49,9 @@ struct SolverArgs {
     /// Print the solver's iteration log of this control step (to standard error).
     #[arg(long, value_name = "STEP")]
     verbose_step: Option<usize>,
+    /// Threads for the stages' derivatives: 1, or 2 (half the stages on a helper thread).
+    #[arg(long, default_value_t = 1)]
+    stage_threads: usize,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
@@ -101,6 +104,10 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         opts.lookahead = a.lookahead;
         opts.verbose_step = a.verbose_step;
         opts.settings.real_time_iteration = a.rti;
+        opts.settings.stage_threads = a.stage_threads;
+        opts.settings
+            .validate()
+            .map_err(|e| CliError(format!("--stage-threads: {e}")))?;
         if let Some(mu) = a.mu_warm {
             opts.settings.mu_warm = mu;
             opts.settings

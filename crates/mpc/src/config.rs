@@ -141,6 +141,14 @@ pub struct SolverConfig {
     pub warm_start: WarmStartConfig,
     /// One Newton step per control instant (real-time iteration).
     pub real_time_iteration: bool,
+    /// Threads for the stages' derivatives: 1, or 2 to give half of them to a helper thread
+    /// (same numbers, about a quarter less time on a 2-core machine); absent: 1.
+    #[serde(default = "one")]
+    pub stage_threads: usize,
+}
+
+fn one() -> usize {
+    1
 }
 
 /// Warm-start choice.
@@ -315,6 +323,12 @@ impl ControllerConfig {
                 return bad("solver.max_time_s", format!("must be > 0 seconds, got {t}"));
             }
         }
+        if !(1..=2).contains(&s.stage_threads) {
+            return bad(
+                "solver.stage_threads",
+                format!("must be 1 or 2, got {}", s.stage_threads),
+            );
+        }
         let f = &self.failure;
         if !(f.relax_factor.is_finite() && f.relax_factor >= 1.0) {
             return bad(
@@ -376,6 +390,7 @@ impl ControllerConfig {
             max_time: self.solver.max_time_s.unwrap_or(f64::INFINITY),
             hessian: self.solver.hessian,
             real_time_iteration: self.solver.real_time_iteration,
+            stage_threads: self.solver.stage_threads,
             ..Settings::default()
         }
     }

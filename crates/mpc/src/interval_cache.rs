@@ -105,3 +105,25 @@ impl IntervalCache {
         }
     }
 }
+
+/// The memo behind a lock, so that the NLP can be evaluated from two threads
+/// (`stage_threads = 2`); each call holds it for a lookup or a store only.
+#[derive(Debug)]
+pub(crate) struct SharedCache(std::sync::Mutex<IntervalCache>);
+
+impl SharedCache {
+    pub(crate) fn new(capacity: usize) -> Self {
+        SharedCache(std::sync::Mutex::new(IntervalCache::new(capacity)))
+    }
+
+    pub(crate) fn lock(&self) -> std::sync::MutexGuard<'_, IntervalCache> {
+        // the memo holds plain numbers: a panic elsewhere cannot leave it inconsistent
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+impl Clone for SharedCache {
+    fn clone(&self) -> Self {
+        SharedCache(std::sync::Mutex::new(self.lock().clone()))
+    }
+}

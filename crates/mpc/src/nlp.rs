@@ -10,12 +10,10 @@
 //! The carried part is copied by the dynamics, so the solver sees an ordinary OCP whose
 //! stage dimensions differ (12 or 18 states, 6 or 0 inputs).
 
-use std::cell::RefCell;
-
 use ocp::{EvalError, OcpProblem, StageDims};
 use uuv::Model;
 
-use crate::interval_cache::IntervalCache;
+use crate::interval_cache::SharedCache;
 
 use crate::formulation::{Formulation, FormulationError, RateReference, Terminal};
 
@@ -55,8 +53,8 @@ pub struct MpcNlp {
     state_relax: f64,
     thrust_bound: f64,
     /// The intervals' derivatives of the latest evaluations, reused when a warm start meets
-    /// the same inputs again ([`IntervalCache`]).
-    cache: RefCell<IntervalCache>,
+    /// the same inputs again (`interval_cache`).
+    cache: SharedCache,
 }
 
 impl MpcNlp {
@@ -125,7 +123,7 @@ impl MpcNlp {
             thrust_bound,
             b_t,
             model,
-            cache: RefCell::new(IntervalCache::new(2 * np)),
+            cache: SharedCache::new(2 * np),
             form,
         })
     }
@@ -268,7 +266,7 @@ impl MpcNlp {
 
     /// Lookups and hits of the interval memo since the NLP was built.
     pub fn interval_cache_stats(&self) -> (u64, u64) {
-        let c = self.cache.borrow();
+        let c = self.cache.lock();
         (c.lookups, c.hits)
     }
 
@@ -354,18 +352,26 @@ impl OcpProblem for MpcNlp {
                 next[..NX].copy_from_slice(&xn);
             }
             Some(jac) => {
-                let mut cache = self.cache.borrow_mut();
-                match cache.jacobian(&zeta, &f) {
-                    Some(ij) => self.write_interval_jacobian(k, ij, next, jac),
-                    None => {
-                        let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
-                        self.write_interval_jacobian(k, &ij, next, jac);
-                        cache.store(&zeta, &f, None, &ij, None);
+                // the lock is held for the lookup and the store, not for the computation
+                let hit = match self.cache.lock().jacobian(&zeta, &f) {
+                    Some(ij) => {
+                        self.write_interval_jacobian(k, ij, next, jac);
+                        true
                     }
+                    None => false,
+                };
+                if !hit {
+                    let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
+                    self.write_interval_jacobian(k, &ij, next, jac);
+                    self.cache.lock().store(&zeta, &f, None, &ij, None);
                 }
             }
         }
         self.finish_next(k, &f, next)
+    }
+
+    fn as_sync(&self) -> Option<&(dyn OcpProblem + Sync)> {
+        Some(self)
     }
 
     fn dynamics_with_hessian(
@@ -380,20 +386,22 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let mut cache = self.cache.borrow_mut();
-        match cache.jacobian_hessian(&zeta, &f, &lambda) {
+        let hit = match self.cache.lock().jacobian_hessian(&zeta, &f, &lambda) {
             Some((ij, h)) => {
                 self.write_interval_jacobian(k, ij, next, jac);
                 self.add_interval_hessian(k, h, hess);
+                true
             }
-            None => {
-                let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
-                self.write_interval_jacobian(k, &ij, next, jac);
-                self.add_interval_hessian(k, &h, hess);
-                cache.store(&zeta, &f, Some(&lambda), &ij, Some(&h));
-            }
+            None => false,
+        };
+        if !hit {
+            let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
+            self.write_interval_jacobian(k, &ij, next, jac);
+            self.add_interval_hessian(k, &h, hess);
+            self.cache
+                .lock()
+                .store(&zeta, &f, Some(&lambda), &ij, Some(&h));
         }
-        drop(cache);
         self.finish_next(k, &f, next)?;
         Ok(true)
     }
@@ -582,15 +590,20 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let mut cache = self.cache.borrow_mut();
-        match cache.jacobian_hessian(&zeta, &f, &lambda) {
-            Some((_, h)) => self.add_interval_hessian(k, h, hess),
-            None => {
-                // the Jacobian comes with the Hessian's forward pass: keep both
-                let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
-                self.add_interval_hessian(k, &h, hess);
-                cache.store(&zeta, &f, Some(&lambda), &ij, Some(&h));
+        let hit = match self.cache.lock().jacobian_hessian(&zeta, &f, &lambda) {
+            Some((_, h)) => {
+                self.add_interval_hessian(k, h, hess);
+                true
             }
+            None => false,
+        };
+        if !hit {
+            // the Jacobian comes with the Hessian's forward pass: keep both
+            let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
+            self.add_interval_hessian(k, &h, hess);
+            self.cache
+                .lock()
+                .store(&zeta, &f, Some(&lambda), &ij, Some(&h));
         }
         Ok(true)
     }

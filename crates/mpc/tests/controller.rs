@@ -59,6 +59,7 @@ fn overrides_apply_and_bad_values_name_their_field() {
         ("horizon.control=20", "control_horizon"),
         ("constraints.thrust_bound=2000", "constraints.thrust_bound"),
         ("failure.relax_factor=0.9", "failure.relax_factor"),
+        ("solver.stage_threads=3", "solver.stage_threads"),
     ] {
         let e = ControllerConfig::with_overrides(text, "t", &[o.into()]).unwrap_err();
         assert!(e.to_string().contains(field), "{o}: {e}");

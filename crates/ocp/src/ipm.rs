@@ -20,9 +20,10 @@ use crate::iterate::Iterate;
 use crate::layout::Layout;
 use crate::problem::{EvalError, OcpProblem};
 use crate::restoration::{Restoration, RestorationScratch};
-use crate::riccati::Riccati;
+use crate::riccati::{BlockOffsets, Riccati};
 use crate::settings::{HessianMode, Settings};
 use crate::status::{Residuals, SolveInfo, Status, Timing};
+use crate::worker::{Helper, Worker};
 use crate::SetupError;
 
 /// How to initialise a solve.
@@ -172,6 +173,8 @@ pub struct Solver {
     dyn_hess: Vec<f64>,
     /// `dyn_hess` belongs to the current point and multipliers.
     dyn_hess_valid: bool,
+    /// The helper thread of `stage_threads = 2`.
+    worker: Helper,
     hess_scratch: Vec<f64>,
     // Evaluations at a trial point.
     t_fval: Vec<f64>,
@@ -254,6 +257,7 @@ impl Solver {
         let rest_settings = Settings {
             verbose: false,
             real_time_iteration: false,
+            stage_threads: 1,
             ..settings
         };
         solver.restoration = Some(Box::new(Self::new_inner(problem, rest_settings)?));
@@ -291,6 +295,10 @@ impl Solver {
             lhess: vec![0.0; n_hess],
             dyn_hess: vec![0.0; n_hess],
             dyn_hess_valid: false,
+            worker: Helper(match settings.stage_threads {
+                2 => Some(Worker::spawn().map_err(|e| SetupError::Thread(e.to_string()))?),
+                _ => None,
+            }),
             hess_scratch: vec![0.0; max_nz * max_nz],
             t_fval: vec![0.0; nx],
             t_gval: vec![0.0; ng],
@@ -348,8 +356,17 @@ impl Solver {
             rest.set_settings(Settings {
                 verbose: false,
                 real_time_iteration: false,
+                stage_threads: 1,
                 ..settings.clone()
             })?;
+        }
+        match (settings.stage_threads, self.worker.0.is_some()) {
+            (2, false) => {
+                self.worker.0 =
+                    Some(Worker::spawn().map_err(|e| SetupError::Thread(e.to_string()))?)
+            }
+            (1, true) => self.worker.0 = None,
+            _ => {}
         }
         self.settings = settings;
         Ok(())
@@ -1651,37 +1668,6 @@ impl Solver {
                 return Err(nonfinite("cost", k));
             }
             self.cost_k[k] = c;
-            if k < n {
-                let next = &mut self.fval[lay.x(k + 1)];
-                if with_hessian {
-                    let nz = lay.dims[k].nz();
-                    let off = self.riccati.off.hess[k];
-                    let dh = &mut self.dyn_hess[off..off + nz * nz];
-                    dh.iter_mut().for_each(|v| *v = 0.0);
-                    problem.dynamics_with_hessian(
-                        k,
-                        &z[rx.clone()],
-                        &z[ru.clone()],
-                        &self.cur.pi[lay.x(k + 1)],
-                        next,
-                        self.riccati.jac_mut(k),
-                        dh,
-                    )?;
-                } else {
-                    problem.dynamics(
-                        k,
-                        &z[rx.clone()],
-                        &z[ru.clone()],
-                        next,
-                        Some(self.riccati.jac_mut(k)),
-                    )?;
-                }
-                if next.iter().any(|v| !v.is_finite())
-                    || self.riccati.jac_mut(k).iter().any(|v| !v.is_finite())
-                {
-                    return Err(nonfinite("dynamics", k));
-                }
-            }
             let ng = lay.dims[k].ng;
             if ng > 0 {
                 let rg = lay.g(k);
@@ -1723,6 +1709,7 @@ impl Solver {
                 }
             }
         }
+        self.eval_dynamics(problem, with_hessian)?;
         if first {
             let gmax = norm_inf(&self.grad);
             self.obj_scale = if gmax > self.settings.obj_scaling_max_gradient {
@@ -1738,6 +1725,60 @@ impl Solver {
         }
         self.dyn_hess_valid = with_hessian;
         Ok(())
+    }
+
+    /// F_k and ∂F_k/∂z_k (and Σ π ∇²F_k into `dyn_hess` with `with_hessian`) of every
+    /// interval at the current point: split between this thread and the helper when there is
+    /// one and the problem allows it ([`OcpProblem::as_sync`]), the same numbers either way.
+    fn eval_dynamics<P: OcpProblem + ?Sized>(
+        &mut self,
+        problem: &P,
+        with_hessian: bool,
+    ) -> Result<(), EvalError> {
+        let lay = &self.layout;
+        let n = lay.horizon();
+        let off = &self.riccati.off;
+        let (z, pi) = (&self.cur.z, &self.cur.pi);
+        let (fval, jac, dh) = (&mut self.fval, &mut self.riccati.jac, &mut self.dyn_hess);
+        match (&self.worker.0, problem.as_sync()) {
+            (Some(worker), Some(p)) if n >= 2 => {
+                let m = n / 2;
+                let base = [lay.x_off[m + 1], off.jac[m], off.hess[m]];
+                let (f_a, f_b) = fval.split_at_mut(base[0]);
+                let (j_a, j_b) = jac.split_at_mut(base[1]);
+                let (h_a, h_b) = dh.split_at_mut(base[2]);
+                let (a, b) = worker.join(
+                    || {
+                        let out = StageOutputs {
+                            base: [0; 3],
+                            fval: f_a,
+                            jac: j_a,
+                            hess: h_a,
+                        };
+                        dynamics_range(p, lay, off, z, pi, 0..m, out, with_hessian)
+                    },
+                    || {
+                        let out = StageOutputs {
+                            base,
+                            fval: f_b,
+                            jac: j_b,
+                            hess: h_b,
+                        };
+                        dynamics_range(p, lay, off, z, pi, m..n, out, with_hessian)
+                    },
+                );
+                a.and(b)
+            }
+            _ => {
+                let out = StageOutputs {
+                    base: [0; 3],
+                    fval,
+                    jac,
+                    hess: dh,
+                };
+                dynamics_range(problem, lay, off, z, pi, 0..n, out, with_hessian)
+            }
+        }
     }
 
     /// The Hessian of the (scaled) Lagrangian at the current point, per stage.
@@ -2390,4 +2431,47 @@ fn nonfinite(function: &'static str, stage: usize) -> EvalError {
         stage,
         message: "non-finite value".into(),
     }
+}
+
+/// Where a range of stages writes: slices of the solver's `fval`, Jacobian and dynamics
+/// Hessian buffers that start at the offsets `base` of the whole buffers.
+struct StageOutputs<'a> {
+    base: [usize; 3],
+    fval: &'a mut [f64],
+    jac: &'a mut [f64],
+    hess: &'a mut [f64],
+}
+
+/// The dynamics of the stages `ks` (see [`Solver::eval_dynamics`]).
+#[allow(clippy::too_many_arguments)]
+fn dynamics_range<P: OcpProblem + ?Sized>(
+    problem: &P,
+    lay: &Layout,
+    off: &BlockOffsets,
+    z: &[f64],
+    pi: &[f64],
+    ks: std::ops::Range<usize>,
+    out: StageOutputs<'_>,
+    with_hessian: bool,
+) -> Result<(), EvalError> {
+    let [fb, jb, hb] = out.base;
+    for k in ks {
+        let (rx, ru) = (lay.zx(k), lay.zu(k));
+        let rn = lay.x(k + 1);
+        let next = &mut out.fval[rn.start - fb..rn.end - fb];
+        let jac = &mut out.jac[off.jac[k] - jb..off.jac[k + 1] - jb];
+        if with_hessian {
+            let nz = lay.dims[k].nz();
+            let h0 = off.hess[k] - hb;
+            let dh = &mut out.hess[h0..h0 + nz * nz];
+            dh.iter_mut().for_each(|v| *v = 0.0);
+            problem.dynamics_with_hessian(k, &z[rx], &z[ru], &pi[rn], next, jac, dh)?;
+        } else {
+            problem.dynamics(k, &z[rx], &z[ru], next, Some(jac))?;
+        }
+        if next.iter().any(|v| !v.is_finite()) || jac.iter().any(|v| !v.is_finite()) {
+            return Err(nonfinite("dynamics", k));
+        }
+    }
+    Ok(())
 }

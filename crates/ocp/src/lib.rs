@@ -23,6 +23,7 @@ mod restoration;
 pub mod riccati;
 pub mod settings;
 pub mod status;
+mod worker;
 
 pub use derivcheck::{check_derivatives, DerivativeReport};
 pub use ipm::{Solver, Start};
@@ -42,6 +43,8 @@ pub enum SetupError {
     Settings(SettingsError),
     /// The problem's dimensions are inconsistent.
     Dimensions(String),
+    /// The helper thread of `stage_threads = 2` could not be started.
+    Thread(String),
 }
 
 impl fmt::Display for SetupError {
@@ -49,6 +52,7 @@ impl fmt::Display for SetupError {
         match self {
             SetupError::Settings(e) => write!(f, "{e}"),
             SetupError::Dimensions(m) => write!(f, "problem dimensions: {m}"),
+            SetupError::Thread(m) => write!(f, "stage_threads = 2: cannot start a thread: {m}"),
         }
     }
 }

@@ -127,6 +127,13 @@ pub trait OcpProblem {
         Ok(())
     }
 
+    /// This problem as one that may be evaluated from two threads at once, if it is: then a
+    /// solver with `stage_threads = 2` evaluates half of the stages' dynamics derivatives on
+    /// a helper thread. The default (`None`) keeps every evaluation on the solver's thread.
+    fn as_sync(&self) -> Option<&(dyn OcpProblem + Sync)> {
+        None
+    }
+
     /// [`OcpProblem::dynamics`] with its Jacobian and [`OcpProblem::add_dynamics_hessian`] at
     /// the same (x, u) in one call, for problems whose second derivatives reuse the first
     /// ones' work (a shooting interval's forward sensitivities). The solver calls it when it

@@ -52,6 +52,9 @@ pub struct Settings {
     pub warm_bound_push: f64,
     /// Print one line per iteration to standard error.
     pub verbose: bool,
+    /// Threads that evaluate the stages' dynamics derivatives: 1, or 2 to give half of the
+    /// stages to a helper thread (for problems that allow it, [`crate::OcpProblem::as_sync`]).
+    pub stage_threads: usize,
 }
 
 impl Default for Settings {
@@ -74,6 +77,7 @@ impl Default for Settings {
             bound_push: 1e-2,
             warm_bound_push: 1e-5,
             verbose: false,
+            stage_threads: 1,
         }
     }
 }
@@ -126,6 +130,13 @@ impl Settings {
                     requirement: "finite and > 0",
                 });
             }
+        }
+        if !(1..=2).contains(&self.stage_threads) {
+            return Err(SettingsError {
+                field: "stage_threads",
+                value: self.stage_threads.to_string(),
+                requirement: "1 or 2",
+            });
         }
         if self.max_iter == 0 {
             return Err(SettingsError {
@@ -194,6 +205,7 @@ setters!(
     max_iter: usize, max_time: f64, hessian: HessianMode, mu_init: f64, mu_warm: f64, mu_min: f64,
     obj_scaling_max_gradient: f64,
     real_time_iteration: bool, mu_rti: f64, bound_push: f64, warm_bound_push: f64, verbose: bool,
+    stage_threads: usize,
 );
 
 impl SettingsBuilder {
