@@ -95,10 +95,7 @@ pub fn write_run(dir: &Path, out: &RunOutput) -> Result<(), CliError> {
     closed_loop::write_csv(&dir.join("log.csv"), &out.rows)
         .map_err(|e| CliError::context(dir.join("log.csv").display(), e))?;
     let json = serde_json::to_string_pretty(&out.metrics).map_err(|e| CliError(e.to_string()))?;
-    let path = dir.join("metrics.json");
-    let tmp = path.with_extension("json.tmp");
-    std::fs::write(&tmp, format!("{json}\n")).map_err(|e| CliError::context(tmp.display(), e))?;
-    std::fs::rename(&tmp, &path).map_err(|e| CliError::context(path.display(), e))
+    super::write_atomically(&dir.join("metrics.json"), &format!("{json}\n"))
 }
 
 /// Write the run as MCAP to `path` (its folder created), rotor speeds with `params`' C_T.
@@ -107,9 +104,7 @@ pub fn write_run_mcap(
     out: &RunOutput,
     params: &VehicleParams,
 ) -> Result<(), CliError> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| CliError::context(dir.display(), e))?;
-    }
+    super::create_parent_dir(path)?;
     let options = sim::record::RecorderOptions {
         rotor_coefficient: Some(params.thrusters.rotor_coefficient),
         ..Default::default()
@@ -122,11 +117,7 @@ pub fn write_run_mcap(
 /// `eompc simulate --controller <variant>`.
 pub fn simulate(args: &Args) -> Result<(), CliError> {
     let variant = args.controller.variant().expect("a controller");
-    let params = match &args.vehicle {
-        Some(path) => VehicleParams::from_toml_file(path),
-        None => VehicleParams::rexrov2(),
-    }
-    .map_err(|e| CliError::context("--vehicle", e))?;
+    let params = super::vehicle_params(args.vehicle.as_deref())?;
     let config = controller_config(variant, args.config.as_deref(), &args.set)?;
     let controller = Controller::new(config, &params).map_err(|e| CliError(e.to_string()))?;
     let traj = load_trajectory(&args.trajectory, args.waypoints.as_deref())?;

@@ -20,3 +20,19 @@ pub fn vehicle_params(path: Option<&std::path::Path>) -> Result<uuv::VehiclePara
         None => uuv::VehicleParams::rexrov2().map_err(|e| CliError(e.to_string())),
     }
 }
+
+/// Write `text` to `path` through a temporary file in the same folder, renamed into place, so
+/// that a reader never sees half a file and an old file survives a failed write.
+pub fn write_atomically(path: &std::path::Path, text: &str) -> Result<(), CliError> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, text).map_err(|e| CliError::context(tmp.display(), e))?;
+    std::fs::rename(&tmp, path).map_err(|e| CliError::context(path.display(), e))
+}
+
+/// Create the folder `path` is to be written in, if it names one.
+pub fn create_parent_dir(path: &std::path::Path) -> Result<(), CliError> {
+    match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(dir) => std::fs::create_dir_all(dir).map_err(|e| CliError::context(dir.display(), e)),
+        None => Ok(()),
+    }
+}

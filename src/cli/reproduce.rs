@@ -15,7 +15,7 @@ use sim::plant::PlantConfig;
 use super::closed_loop::{
     controller_config, load_trajectory, progress_bar, write_run, write_run_mcap,
 };
-use super::CliError;
+use super::{write_atomically, CliError};
 
 /// Arguments of `eompc reproduce`.
 #[derive(clap::Args, Debug)]
@@ -362,11 +362,4 @@ fn write_report(
         &args.out, &repro, &tables, &figures, &convexity, &found, &context,
     )
     .map_err(|e| err(&e))
-}
-
-/// Write a file through a temporary name, renamed into place.
-pub fn write_atomically(path: &Path, text: &str) -> Result<(), CliError> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, text).map_err(|e| CliError::context(tmp.display(), e))?;
-    std::fs::rename(&tmp, path).map_err(|e| CliError::context(path.display(), e))
 }

@@ -1,12 +1,11 @@
 //! `eompc simulate`: run the plant with a controller; `--controller idle` is a passive run
 //! (all thrusters off) that shows buoyancy and drift. Writes `log.csv` and `metrics.json`.
 
-use super::CliError;
+use super::{create_parent_dir, write_atomically, CliError};
 use serde::Serialize;
 use sim::current::OceanCurrent;
 use sim::plant::{Plant, PlantConfig};
 use std::path::{Path, PathBuf};
-use uuv::VehicleParams;
 
 /// Who computes the thrust.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -225,22 +224,12 @@ fn csv_row(out: &mut String, plant: &Plant) {
     out.push('\n');
 }
 
-/// Write `contents` to `path` through a temporary file in the same folder, so a reader
-/// never sees half a file and an old file survives a failed write.
-fn write_atomically(path: &Path, contents: &str) -> Result<(), CliError> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, contents).map_err(|e| CliError::context(tmp.display(), e))?;
-    std::fs::rename(&tmp, path).map_err(|e| CliError::context(path.display(), e))
-}
-
 /// The `--mcap` recording: the measured state and the thrust command of each log row.
 struct McapLog(sim::record::McapRecorder, PathBuf);
 
 impl McapLog {
     fn create(path: &Path) -> Result<McapLog, CliError> {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|e| CliError::context(dir.display(), e))?;
-        }
+        create_parent_dir(path)?;
         let rec =
             sim::record::McapRecorder::create(path).map_err(|e| CliError::context("--mcap", e))?;
         Ok(McapLog(rec, path.to_path_buf()))
@@ -269,11 +258,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     }
     let duration = args.duration.unwrap_or(60.0);
     let start = args.start.unwrap_or([33.75, 0.0, -5.0]);
-    let params = match &args.vehicle {
-        Some(path) => VehicleParams::from_toml_file(path),
-        None => VehicleParams::rexrov2(),
-    }
-    .map_err(|e| CliError::context("--vehicle", e))?;
+    let params = super::vehicle_params(args.vehicle.as_deref())?;
     let current = OceanCurrent::horizontal(args.current, args.current_direction);
     let config = PlantConfig {
         step: args.step,

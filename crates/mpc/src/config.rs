@@ -212,16 +212,7 @@ impl ControllerConfig {
 
     /// Parse and validate TOML.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ConfigError> {
-        let value: toml::Value = toml::from_str(text).map_err(|e| ConfigError {
-            source: source.into(),
-            field: None,
-            message: e
-                .to_string()
-                .lines()
-                .next()
-                .unwrap_or("invalid TOML")
-                .to_string(),
-        })?;
+        let value = parse_toml(text, source)?;
         Self::from_value(value, source)
     }
 
@@ -242,16 +233,7 @@ impl ControllerConfig {
         source: &str,
         overrides: &[String],
     ) -> Result<Self, ConfigError> {
-        let mut value: toml::Value = toml::from_str(text).map_err(|e| ConfigError {
-            source: source.into(),
-            field: None,
-            message: e
-                .to_string()
-                .lines()
-                .next()
-                .unwrap_or("invalid TOML")
-                .to_string(),
-        })?;
+        let mut value = parse_toml(text, source)?;
         for o in overrides {
             apply_override(&mut value, o).map_err(|(field, message)| ConfigError {
                 source: format!("override `{o}`"),
@@ -403,6 +385,20 @@ impl ControllerConfig {
             WarmStartConfig::PrimalDual => WarmStart::ShiftPrimalDual,
         }
     }
+}
+
+/// `text` as a TOML document; a syntax error gives its first line, naming `source`.
+fn parse_toml(text: &str, source: &str) -> Result<toml::Value, ConfigError> {
+    toml::from_str(text).map_err(|e| ConfigError {
+        source: source.into(),
+        field: None,
+        message: e
+            .to_string()
+            .lines()
+            .next()
+            .unwrap_or("invalid TOML")
+            .to_string(),
+    })
 }
 
 /// Set `a.b.c = value` in a TOML document; the value is parsed as TOML (a bare word is a

@@ -56,11 +56,11 @@ impl IntervalCache {
         &mut self,
         zeta: &[f64; NX],
         thrust: &[f64; NU],
-    ) -> Option<&IntervalJacobian> {
+    ) -> Option<IntervalJacobian> {
         self.lookups += 1;
         let i = self.find(zeta, thrust)?;
         self.hits += 1;
-        Some(&self.entries[i].jacobian)
+        Some(self.entries[i].jacobian.clone())
     }
 
     /// The Jacobian and ∇²(λᵀF) at (ζ, f_T, λ), if memoised.
@@ -69,7 +69,7 @@ impl IntervalCache {
         zeta: &[f64; NX],
         thrust: &[f64; NU],
         lambda: &[f64; NX],
-    ) -> Option<(&IntervalJacobian, &IntervalHessian)> {
+    ) -> Option<(IntervalJacobian, IntervalHessian)> {
         self.lookups += 1;
         let i = self.find(zeta, thrust)?;
         let e = &self.entries[i];
@@ -77,7 +77,7 @@ impl IntervalCache {
             return None;
         }
         self.hits += 1;
-        Some((&e.jacobian, &e.hessian))
+        Some((e.jacobian.clone(), e.hessian))
     }
 
     /// Remember an evaluation (the oldest entry makes room).

@@ -254,14 +254,34 @@ impl MpcNlp {
         }
     }
 
-    fn interval_jacobian_hessian(
+    /// The interval's Jacobian at (ζ, f_T), from the memo or computed (and remembered). The
+    /// memo's lock is held for the lookup and the store, not for the computation.
+    fn memo_jacobian(&self, zeta: &[f64; NX], f: &[f64; NU]) -> uuv::IntervalJacobian {
+        if let Some(ij) = self.cache.lock().jacobian(zeta, f) {
+            return ij;
+        }
+        let (dt, n) = (self.form.interval, self.form.substeps);
+        let ij = uuv::interval_jacobian(&self.model, zeta, f, dt, n);
+        self.cache.lock().store(zeta, f, None, &ij, None);
+        ij
+    }
+
+    /// The interval's Jacobian and ∇²(λᵀF) at (ζ, f_T, λ), as [`Self::memo_jacobian`].
+    fn memo_jacobian_hessian(
         &self,
         zeta: &[f64; NX],
         f: &[f64; NU],
         lambda: &[f64; NX],
     ) -> (uuv::IntervalJacobian, uuv::IntervalHessian) {
+        if let Some(both) = self.cache.lock().jacobian_hessian(zeta, f, lambda) {
+            return both;
+        }
         let (dt, n) = (self.form.interval, self.form.substeps);
-        uuv::interval_jacobian_hessian(&self.model, zeta, f, dt, n, lambda)
+        let (ij, h) = uuv::interval_jacobian_hessian(&self.model, zeta, f, dt, n, lambda);
+        self.cache
+            .lock()
+            .store(zeta, f, Some(lambda), &ij, Some(&h));
+        (ij, h)
     }
 
     /// Lookups and hits of the interval memo since the NLP was built.
@@ -352,19 +372,8 @@ impl OcpProblem for MpcNlp {
                 next[..NX].copy_from_slice(&xn);
             }
             Some(jac) => {
-                // the lock is held for the lookup and the store, not for the computation
-                let hit = match self.cache.lock().jacobian(&zeta, &f) {
-                    Some(ij) => {
-                        self.write_interval_jacobian(k, ij, next, jac);
-                        true
-                    }
-                    None => false,
-                };
-                if !hit {
-                    let ij = uuv::interval_jacobian(&self.model, &zeta, &f, dt, n);
-                    self.write_interval_jacobian(k, &ij, next, jac);
-                    self.cache.lock().store(&zeta, &f, None, &ij, None);
-                }
+                let ij = self.memo_jacobian(&zeta, &f);
+                self.write_interval_jacobian(k, &ij, next, jac);
             }
         }
         self.finish_next(k, &f, next)
@@ -386,22 +395,9 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let hit = match self.cache.lock().jacobian_hessian(&zeta, &f, &lambda) {
-            Some((ij, h)) => {
-                self.write_interval_jacobian(k, ij, next, jac);
-                self.add_interval_hessian(k, h, hess);
-                true
-            }
-            None => false,
-        };
-        if !hit {
-            let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
-            self.write_interval_jacobian(k, &ij, next, jac);
-            self.add_interval_hessian(k, &h, hess);
-            self.cache
-                .lock()
-                .store(&zeta, &f, Some(&lambda), &ij, Some(&h));
-        }
+        let (ij, h) = self.memo_jacobian_hessian(&zeta, &f, &lambda);
+        self.write_interval_jacobian(k, &ij, next, jac);
+        self.add_interval_hessian(k, &h, hess);
         self.finish_next(k, &f, next)?;
         Ok(true)
     }
@@ -590,21 +586,8 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let hit = match self.cache.lock().jacobian_hessian(&zeta, &f, &lambda) {
-            Some((_, h)) => {
-                self.add_interval_hessian(k, h, hess);
-                true
-            }
-            None => false,
-        };
-        if !hit {
-            // the Jacobian comes with the Hessian's forward pass: keep both
-            let (ij, h) = self.interval_jacobian_hessian(&zeta, &f, &lambda);
-            self.add_interval_hessian(k, &h, hess);
-            self.cache
-                .lock()
-                .store(&zeta, &f, Some(&lambda), &ij, Some(&h));
-        }
+        let (_, h) = self.memo_jacobian_hessian(&zeta, &f, &lambda);
+        self.add_interval_hessian(k, &h, hess);
         Ok(true)
     }
 }

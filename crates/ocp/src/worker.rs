@@ -50,7 +50,6 @@ unsafe impl Send for Job {}
 #[derive(Default)]
 struct Slot {
     job: Option<Job>,
-    done: bool,
     shutdown: bool,
 }
 
@@ -59,8 +58,10 @@ struct Shared {
     slot: Mutex<Slot>,
     wake: Condvar,
     finished: Condvar,
-    /// Mirrors of `slot.job.is_some()` and `slot.done` for the spinning side.
+    /// `slot.job.is_some()`, readable without the lock by the spinning helper.
     pending: AtomicBool,
+    /// The last job has finished (stored under the lock, so the condition variable's
+    /// waiter cannot miss it; read without it while spinning).
     done: AtomicBool,
 }
 
@@ -102,12 +103,10 @@ struct WaitDone<'a>(&'a Shared);
 impl Drop for WaitDone<'_> {
     fn drop(&mut self) {
         if spin_until(&self.0.done) {
-            // the helper stores `done` in the slot before the flag, under the lock
-            let _sync = lock(self.0);
             return;
         }
         let mut s = lock(self.0);
-        while !s.done {
+        while !self.0.done.load(Ordering::Acquire) {
             s = self.0.finished.wait(s).unwrap_or_else(|e| e.into_inner());
         }
     }
@@ -141,7 +140,6 @@ impl Worker {
         };
         {
             let mut s = lock(&self.shared);
-            s.done = false;
             self.shared.done.store(false, Ordering::Release);
             s.job = Some(Job {
                 run: call::<B, RB>,
@@ -180,8 +178,7 @@ fn run(shared: &Shared) {
         // SAFETY: see `Job`.
         unsafe { (job.run)(job.ctx) };
         {
-            let mut s = lock(shared);
-            s.done = true;
+            let _slot = lock(shared);
             shared.done.store(true, Ordering::Release);
         }
         shared.finished.notify_one();

@@ -135,18 +135,7 @@ fn interval_hessian_matches_finite_differences_of_the_jacobian() {
         let grad = |z: &[f64; 18]| -> [f64; 18] {
             let (x, u) = split(z);
             let j = interval_jacobian(&model, &x, &u, 0.2, substeps);
-            core::array::from_fn(|c| {
-                (0..12)
-                    .map(|r| {
-                        lambda[r]
-                            * if c < 12 {
-                                j.a[(r, c)]
-                            } else {
-                                j.b[(r, c - 12)]
-                            }
-                    })
-                    .sum()
-            })
+            common::lambda_gradient(&j, &lambda)
         };
         let fd = central(&join(&x, &u), grad);
         for (j, col) in fd.iter().enumerate() {

@@ -209,18 +209,7 @@ fn fast_hessian_matches_finite_differences_at_extreme_states() {
         let hess = interval_hessian(&model, &x, &u, 0.2, 4, &lambda);
         let grad = |x: &[f64; 12], u: &[f64; 6]| -> [f64; 18] {
             let j = interval_jacobian(&model, x, u, 0.2, 4);
-            core::array::from_fn(|c| {
-                (0..12)
-                    .map(|r| {
-                        lambda[r]
-                            * if c < 12 {
-                                j.a[(r, c)]
-                            } else {
-                                j.b[(r, c - 12)]
-                            }
-                    })
-                    .sum()
-            })
+            common::lambda_gradient(&j, &lambda)
         };
         for c in 0..18 {
             let (mut xp, mut xm, mut up, mut um) = (x, x, u, u);

@@ -180,9 +180,7 @@ fn substep<M: MulAdd>(
         w.node[j].set(d, &z, acc);
         node_sensitivity::<M>(&w.node[j], &w.input[j], thrust, &mut w.dk[j]);
         if j < 3 {
-            let (before, after) = w.input.split_at_mut(j + 1);
-            let _ = before;
-            next_input::<M>(s, &w.dk[j], ahead[j], &mut after[0]);
+            next_input::<M>(s, &w.dk[j], ahead[j], &mut w.input[j + 1]);
             let rate = &w.node[j].rate;
             for i in 0..12 {
                 z[i] = x[i] + rate[i] * ahead[j];
@@ -365,8 +363,9 @@ fn jacobian_hessian_body<M: MulAdd>(
     let c = [0.0, h * 0.5, h * 0.5, h];
     let mut hess = [ZERO; 16];
     let mut adj = *lambda;
-    let mut jacobian = None;
     let blocks = n.div_ceil(BLOCK);
+    // the first pass (of the last block) runs through all n steps: F and its Jacobian
+    let mut jacobian = None;
     for block in (0..blocks).rev() {
         let first = block * BLOCK;
         let count = BLOCK.min(n - first);
@@ -379,7 +378,7 @@ fn jacobian_hessian_body<M: MulAdd>(
         for step in tape.steps[..count].iter_mut() {
             substep::<M>(d, &acc, &thrust, h, &mut xk, &mut s, step);
         }
-        if jacobian.is_none() {
+        if block + 1 == blocks {
             jacobian = Some(assemble(&xk, &s));
         }
         // backward through the block
@@ -413,11 +412,7 @@ fn jacobian_hessian_body<M: MulAdd>(
             out[(3 + k, 3 + r)] = hess[r][k];
         }
     }
-    let jacobian = match jacobian {
-        Some(j) => j,
-        None => jacobian_body::<M>(d, x, u, dt, n, tape),
-    };
-    (jacobian, out)
+    (jacobian.expect("n ≥ 1, so there is a last block"), out)
 }
 
 #[cfg(target_arch = "x86_64")]

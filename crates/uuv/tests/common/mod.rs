@@ -53,3 +53,19 @@ pub fn assert_close(what: &str, a: f64, b: f64, rel: f64, floor: f64) {
         tol
     );
 }
+
+/// ∇_{(x,u)}(λᵀF) = λᵀ[A B] from an interval's exact Jacobian (what a Hessian test differences).
+pub fn lambda_gradient(j: &uuv::IntervalJacobian, lambda: &[f64; 12]) -> [f64; 18] {
+    core::array::from_fn(|c| {
+        (0..12)
+            .map(|r| {
+                lambda[r]
+                    * if c < 12 {
+                        j.a[(r, c)]
+                    } else {
+                        j.b[(r, c - 12)]
+                    }
+            })
+            .sum()
+    })
+}
