@@ -19,7 +19,12 @@ type D99 = Dual<D9, 9>;
 const STACK_SUBSTEPS: usize = 8;
 
 /// μᵀ∇²h and μᵀ∂h/∂x at the node `z` (both over x[3..12]).
-fn node_curvature(model: &Model, z: &[f64; 12], mu: &[f64; 12]) -> (SMatrix<f64, 9, 9>, [f64; 9]) {
+fn node_curvature(
+    model: &Model,
+    z: &[f64; 12],
+    mu: &[f64; 12],
+    current: &[f64; 3],
+) -> (SMatrix<f64, 9, 9>, [f64; 9]) {
     let zz: [D99; 12] = core::array::from_fn(|i| {
         if i < 3 {
             D99::constant(D9::constant(z[i]))
@@ -29,7 +34,7 @@ fn node_curvature(model: &Model, z: &[f64; 12], mu: &[f64; 12]) -> (SMatrix<f64,
             d
         }
     });
-    let y = model.unforced_derivative(&zz, &[0.0; 3], 1.0);
+    let y = model.unforced_derivative(&zz, current, 1.0);
     let mut hess = SMatrix::<f64, 9, 9>::zeros();
     let mut grad = [0.0; 9];
     for (k, yk) in y.iter().enumerate() {
@@ -57,6 +62,19 @@ pub fn interval_hessian(
     substeps: usize,
     lambda: &[f64; 12],
 ) -> SMatrix<f64, 18, 18> {
+    interval_hessian_in_current(model, x, u, dt, substeps, lambda, &[0.0; 3])
+}
+
+/// [`interval_hessian`] in a constant world-frame current (m/s).
+pub fn interval_hessian_in_current(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    lambda: &[f64; 12],
+    current: &[f64; 3],
+) -> SMatrix<f64, 18, 18> {
     let n = substeps.max(1);
     let h = dt / n as f64;
     let acc = model.thrust_acceleration(u);
@@ -77,7 +95,7 @@ pub fn interval_hessian(
             &xk,
             h,
             #[inline(always)]
-            |z| stage(model, z, &acc),
+            |z| stage(model, z, &acc, current),
         );
     }
 
@@ -85,17 +103,17 @@ pub fn interval_hessian(
     let mut hess15 = SMatrix::<f64, DIRS, DIRS>::zeros();
     let mut adj = *lambda;
     for start in starts.iter().rev() {
-        let k1 = stage(model, start, &acc);
+        let k1 = stage(model, start, &acc, current);
         let x2: [D15; 12] = build(
             #[inline(always)]
             |i| start[i] + k1[i] * (h * 0.5),
         );
-        let k2 = stage(model, &x2, &acc);
+        let k2 = stage(model, &x2, &acc, current);
         let x3: [D15; 12] = build(
             #[inline(always)]
             |i| start[i] + k2[i] * (h * 0.5),
         );
-        let k3 = stage(model, &x3, &acc);
+        let k3 = stage(model, &x3, &acc, current);
         let x4: [D15; 12] = build(
             #[inline(always)]
             |i| start[i] + k3[i] * h,
@@ -112,7 +130,7 @@ pub fn interval_hessian(
             });
             let node = nodes[j];
             let value = node.map(|d| d.re);
-            let (curv, grad) = node_curvature(model, &value, &mu);
+            let (curv, grad) = node_curvature(model, &value, &mu, current);
             let sens = SMatrix::<f64, 9, DIRS>::from_fn(|r, col| node[3 + r].eps[col]);
             hess15 += sens.transpose() * (curv * sens);
             let mut xbar = [0.0; 12];

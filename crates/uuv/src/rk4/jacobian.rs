@@ -34,10 +34,16 @@ pub(crate) fn seed(x: &[f64; 12]) -> [D15; 12] {
     })
 }
 
-/// h(z, u) in duals: unforced part by duals, thrust part (value and slope) added exactly.
+/// h(z, u) in duals: unforced part by duals (in the world-frame current `current`), thrust
+/// part (value and slope) added exactly.
 #[inline(always)]
-pub(crate) fn stage(model: &Model, z: &[D15; 12], acc: &[f64; 6]) -> [D15; 12] {
-    let mut d = model.unforced_derivative(z, &[0.0; 3], 1.0);
+pub(crate) fn stage(
+    model: &Model,
+    z: &[D15; 12],
+    acc: &[f64; 6],
+    current: &[f64; 3],
+) -> [D15; 12] {
+    let mut d = model.unforced_derivative(z, current, 1.0);
     let slope = model.thrust_acceleration_matrix();
     for r in 0..6 {
         d[6 + r].re += acc[r];
@@ -56,12 +62,24 @@ pub fn interval_jacobian(
     dt: f64,
     substeps: usize,
 ) -> IntervalJacobian {
+    interval_jacobian_in_current(model, x, u, dt, substeps, &[0.0; 3])
+}
+
+/// [`interval_jacobian`] in a constant world-frame current (m/s).
+pub fn interval_jacobian_in_current(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    current: &[f64; 3],
+) -> IntervalJacobian {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has the feature the function is compiled for.
-        return unsafe { jacobian_avx2(model, x, u, dt, substeps) };
+        return unsafe { jacobian_avx2(model, x, u, dt, substeps, current) };
     }
-    jacobian(model, x, u, dt, substeps)
+    jacobian(model, x, u, dt, substeps, current)
 }
 
 /// The same code compiled for 4-wide vectors: the dual parts are arrays of 15.
@@ -73,8 +91,9 @@ unsafe fn jacobian_avx2(
     u: &[f64; 6],
     dt: f64,
     substeps: usize,
+    current: &[f64; 3],
 ) -> IntervalJacobian {
-    jacobian(model, x, u, dt, substeps)
+    jacobian(model, x, u, dt, substeps, current)
 }
 
 #[inline(always)]
@@ -84,6 +103,7 @@ fn jacobian(
     u: &[f64; 6],
     dt: f64,
     substeps: usize,
+    current: &[f64; 3],
 ) -> IntervalJacobian {
     let n = substeps.max(1);
     let h = dt / n as f64;
@@ -94,7 +114,7 @@ fn jacobian(
             &xk,
             h,
             #[inline(always)]
-            |z| stage(model, z, &acc),
+            |z| stage(model, z, &acc, current),
         );
     }
     let mut a = SMatrix::<f64, 12, 12>::zeros();

@@ -18,8 +18,8 @@ use nalgebra::SMatrix;
 /// The dual-number implementations for any [`Model`] (plant or controller), the reference the
 /// analytic fast path is checked against. The functions of [`crate::rk4`] choose between them.
 pub mod generic {
-    pub use super::hessian::interval_hessian;
-    pub use super::jacobian::interval_jacobian;
+    pub use super::hessian::{interval_hessian, interval_hessian_in_current};
+    pub use super::jacobian::{interval_jacobian, interval_jacobian_in_current};
 
     use super::step_with;
     use crate::Model;
@@ -32,13 +32,25 @@ pub mod generic {
         dt: f64,
         substeps: usize,
     ) -> [f64; 12] {
+        interval_in_current(model, x, u, dt, substeps, &[0.0; 3])
+    }
+
+    /// [`interval`] in a constant world-frame current (m/s).
+    pub fn interval_in_current(
+        model: &Model,
+        x: &[f64; 12],
+        u: &[f64; 6],
+        dt: f64,
+        substeps: usize,
+        current: &[f64; 3],
+    ) -> [f64; 12] {
         let n = substeps.max(1);
         let h = dt / n as f64;
         let acc = model.thrust_acceleration(u);
         let mut xk = *x;
         for _ in 0..n {
             xk = step_with(&xk, h, |z| {
-                let mut d = model.unforced_derivative(z, &[0.0; 3], 1.0);
+                let mut d = model.unforced_derivative(z, current, 1.0);
                 for i in 0..6 {
                     d[6 + i] += acc[i];
                 }
