@@ -12,6 +12,7 @@ pub mod arc_length;
 pub mod blend;
 pub mod clock;
 pub mod error;
+pub mod geometry;
 pub mod heading;
 pub mod options;
 pub mod path;
@@ -27,6 +28,7 @@ pub mod vec3;
 pub mod waypoint;
 pub mod waypoint_file;
 
+pub use geometry::{GeometryError, PathGeometry, PathSample};
 pub use error::{PatternError, SiteError, TrajectoryError, WaypointError, WaypointProblem};
 pub use options::{TimeLaw, TrajectoryOptions};
 pub use path::{Path, PathPoint};

@@ -1,0 +1,247 @@
+//! The path by arc length, for path following and planning: the position P(σ) and the
+//! heading ψ(σ) as C² natural cubic splines on a uniform grid of σ, with their first and
+//! second derivatives. Built from a reference sampled densely along the path (cumulative
+//! chord length stands for σ), so any source of a timed reference gives one.
+
+use crate::reference_trajectory::Trajectory;
+
+/// Spacing of the spline knots along the path (m).
+pub const KNOT_SPACING_M: f64 = 0.05;
+/// Time step of the dense sampling of a trajectory (s).
+const SAMPLE_DT_S: f64 = 0.01;
+
+/// A natural cubic spline on knots σ_i = i·h: values and second derivatives at the knots.
+#[derive(Debug, Clone, PartialEq)]
+struct UniformSpline {
+    h: f64,
+    y: Vec<f64>,
+    m: Vec<f64>,
+}
+
+impl UniformSpline {
+    /// Natural spline through `y` (at least two values) with knot spacing `h`.
+    fn natural(y: Vec<f64>, h: f64) -> UniformSpline {
+        let n = y.len();
+        let mut m = vec![0.0; n];
+        if n > 2 {
+            // Tridiagonal system h/6 m_{i-1} + 2h/3 m_i + h/6 m_{i+1} = Δ²y_i / h, m_0 = m_n = 0,
+            // by the Thomas algorithm (diagonally dominant).
+            let rhs: Vec<f64> = (1..n - 1)
+                .map(|i| 6.0 * (y[i + 1] - 2.0 * y[i] + y[i - 1]) / (h * h))
+                .collect();
+            let k = n - 2;
+            let (mut c, mut d) = (vec![0.0; k], vec![0.0; k]);
+            for i in 0..k {
+                let denom = 4.0 - if i > 0 { c[i - 1] } else { 0.0 };
+                c[i] = 1.0 / denom;
+                d[i] = (rhs[i] - if i > 0 { d[i - 1] } else { 0.0 }) / denom;
+            }
+            for i in (0..k).rev() {
+                let next = if i + 1 < k { m[i + 2] } else { 0.0 };
+                m[i + 1] = d[i] - c[i] * next;
+            }
+        }
+        UniformSpline { h, y, m }
+    }
+
+    /// Value, first and second derivative at σ (clamped to the knots' span).
+    fn eval(&self, sigma: f64) -> [f64; 3] {
+        let n = self.y.len();
+        let span = self.h * (n - 1) as f64;
+        let s = sigma.clamp(0.0, span);
+        let i = ((s / self.h) as usize).min(n - 2);
+        let t = s - i as f64 * self.h;
+        let (a, b) = (self.h - t, t);
+        let (y0, y1, m0, m1) = (self.y[i], self.y[i + 1], self.m[i], self.m[i + 1]);
+        let h = self.h;
+        let value = (m0 * a * a * a + m1 * b * b * b) / (6.0 * h)
+            + (y0 / h - m0 * h / 6.0) * a
+            + (y1 / h - m1 * h / 6.0) * b;
+        let d1 = (-m0 * a * a + m1 * b * b) / (2.0 * h) - (y0 / h - m0 * h / 6.0)
+            + (y1 / h - m1 * h / 6.0);
+        let d2 = (m0 * a + m1 * b) / h;
+        [value, d1, d2]
+    }
+}
+
+/// The path at one σ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathSample {
+    /// P(σ) (m).
+    pub position: [f64; 3],
+    /// dP/dσ (unit length up to the spline's error).
+    pub tangent: [f64; 3],
+    /// d²P/dσ² (1/m).
+    pub curvature: [f64; 3],
+    /// ψ(σ) (rad, unwrapped along the path).
+    pub yaw: f64,
+    /// dψ/dσ (rad/m).
+    pub yaw_rate: f64,
+    /// d²ψ/dσ² (rad/m²).
+    pub yaw_curvature: f64,
+}
+
+/// Why a geometry cannot be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GeometryError {
+    /// The samples do not move: the path has no length.
+    NoLength,
+    /// A sample is not finite.
+    NonFinite {
+        /// Its index.
+        index: usize,
+    },
+}
+
+impl std::fmt::Display for GeometryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GeometryError::NoLength => f.write_str("the path has no length"),
+            GeometryError::NonFinite { index } => {
+                write!(f, "path sample {index} is not finite")
+            }
+        }
+    }
+}
+
+impl std::error::Error for GeometryError {}
+
+/// P(σ) and ψ(σ) for σ ∈ [0, L].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathGeometry {
+    length: f64,
+    channels: [UniformSpline; 4],
+}
+
+impl PathGeometry {
+    /// From positions and yaws sampled in order along the path (repeated points are skipped),
+    /// resampled on knots every `spacing` m of cumulative chord length.
+    pub fn from_samples(
+        positions: &[[f64; 3]],
+        yaws: &[f64],
+        spacing: f64,
+    ) -> Result<PathGeometry, GeometryError> {
+        let n = positions.len().min(yaws.len());
+        if let Some(index) =
+            (0..n).find(|&i| positions[i].iter().chain([&yaws[i]]).any(|v| !v.is_finite()))
+        {
+            return Err(GeometryError::NonFinite { index });
+        }
+        let mut sigma = Vec::with_capacity(n);
+        let mut kept: Vec<usize> = Vec::with_capacity(n);
+        let mut total = 0.0;
+        for i in 0..n {
+            if let Some(&last) = kept.last() {
+                let d = distance(&positions[i], &positions[last]);
+                if d <= 1e-9 {
+                    continue;
+                }
+                total += d;
+            }
+            sigma.push(total);
+            kept.push(i);
+        }
+        if !(total > 0.0) {
+            return Err(GeometryError::NoLength);
+        }
+        let knots = ((total / spacing).round() as usize).max(1);
+        let h = total / knots as f64;
+        let mut values = [
+            Vec::with_capacity(knots + 1),
+            Vec::with_capacity(knots + 1),
+            Vec::with_capacity(knots + 1),
+            Vec::with_capacity(knots + 1),
+        ];
+        let mut j = 0;
+        for k in 0..=knots {
+            let s = (k as f64 * h).min(total);
+            while j + 2 < sigma.len() && sigma[j + 1] < s {
+                j += 1;
+            }
+            let (s0, s1) = (sigma[j], sigma[(j + 1).min(sigma.len() - 1)]);
+            let w = if s1 > s0 { ((s - s0) / (s1 - s0)).clamp(0.0, 1.0) } else { 0.0 };
+            let (a, b) = (kept[j], kept[(j + 1).min(kept.len() - 1)]);
+            for c in 0..3 {
+                values[c].push(positions[a][c] + w * (positions[b][c] - positions[a][c]));
+            }
+            values[3].push(yaws[a] + w * (yaws[b] - yaws[a]));
+        }
+        let [x, y, z, yaw] = values;
+        Ok(PathGeometry {
+            length: total,
+            channels: [
+                UniformSpline::natural(x, h),
+                UniformSpline::natural(y, h),
+                UniformSpline::natural(z, h),
+                UniformSpline::natural(yaw, h),
+            ],
+        })
+    }
+
+    /// The geometry of a trajectory's path (its positions and yaws sampled every 10 ms).
+    pub fn from_trajectory(trajectory: &Trajectory) -> Result<PathGeometry, GeometryError> {
+        let (t0, t1) = (trajectory.start_time(), trajectory.end_time());
+        let n = ((t1 - t0) / SAMPLE_DT_S).ceil() as usize;
+        let times = (0..=n).map(|i| (t0 + i as f64 * SAMPLE_DT_S).min(t1));
+        let (mut positions, mut yaws) = (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
+        for t in times {
+            let r = trajectory.reference(t);
+            positions.push([r.state[0], r.state[1], r.state[2]]);
+            yaws.push(r.state[5]);
+        }
+        PathGeometry::from_samples(&positions, &yaws, KNOT_SPACING_M)
+    }
+
+    /// The path's length L (m).
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// The path at σ (clamped to [0, L]).
+    pub fn at(&self, sigma: f64) -> PathSample {
+        let [x, y, z, yaw] = self.channels.each_ref().map(|c| c.eval(sigma));
+        PathSample {
+            position: [x[0], y[0], z[0]],
+            tangent: [x[1], y[1], z[1]],
+            curvature: [x[2], y[2], z[2]],
+            yaw: yaw[0],
+            yaw_rate: yaw[1],
+            yaw_curvature: yaw[2],
+        }
+    }
+
+    /// The σ within `window` m of `near` whose path point is closest to `p` (a golden-section
+    /// search refined from a coarse scan, so a nearby loop of the path is not confused).
+    pub fn project(&self, p: &[f64; 3], near: f64, window: f64) -> f64 {
+        let lo = (near - window).max(0.0);
+        let hi = (near + window).min(self.length);
+        let d2 = |s: f64| {
+            let q = self.at(s).position;
+            (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>()
+        };
+        let steps = 64;
+        let mut best = lo;
+        for k in 0..=steps {
+            let s = lo + (hi - lo) * k as f64 / steps as f64;
+            if d2(s) < d2(best) {
+                best = s;
+            }
+        }
+        let width = (hi - lo) / steps as f64;
+        let (mut a, mut b) = ((best - width).max(lo), (best + width).min(hi));
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..40 {
+            let (c, d) = (b - g * (b - a), a + g * (b - a));
+            if d2(c) < d2(d) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        0.5 * (a + b)
+    }
+}
+
+fn distance(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
