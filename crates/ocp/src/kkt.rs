@@ -38,6 +38,8 @@ pub struct KktReport {
     pub complementarity: f64,
     /// Objective at the point.
     pub objective: f64,
+    /// Where ‖∇_z L‖∞ is reached: (stage k, component of z_k).
+    pub stationarity_at: (usize, usize),
 }
 
 /// Recompute the KKT residuals of `point` for `problem`.
@@ -114,9 +116,12 @@ pub fn check_kkt<P: OcpProblem + ?Sized>(
                 .max(side_complementarity(nu, z, lo[j], hi[j]));
             stat[j] += nu;
         }
-        rep.stationarity = rep
-            .stationarity
-            .max(stat.iter().fold(0.0f64, |m, v| m.max(v.abs())));
+        for (j, v) in stat.iter().enumerate() {
+            if v.abs() > rep.stationarity {
+                rep.stationarity = v.abs();
+                rep.stationarity_at = (k, j);
+            }
+        }
     }
     rep.stationarity_relative = rep.stationarity / grad_max.max(1.0);
     Ok(rep)
