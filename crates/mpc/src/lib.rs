@@ -10,9 +10,11 @@ pub mod case;
 pub mod config;
 pub mod controller;
 pub mod formulation;
+pub mod inspection;
 mod interval_cache;
 pub mod mpc_solver;
 pub mod nlp;
+pub mod overrides;
 pub mod reference;
 pub mod variant;
 
