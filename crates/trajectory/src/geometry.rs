@@ -44,8 +44,22 @@ impl UniformSpline {
         UniformSpline { h, y, m }
     }
 
-    /// Value, first and second derivative at σ (clamped to the knots' span).
+    /// Value, first and second derivative at σ; beyond the knots' span, the line of the end's
+    /// value and slope (C² there too: a natural spline has no curvature at its ends), so a
+    /// problem whose σ may overshoot the path's end stays smooth.
     fn eval(&self, sigma: f64) -> [f64; 3] {
+        let n = self.y.len();
+        let span = self.h * (n - 1) as f64;
+        if sigma < 0.0 || sigma > span {
+            let end = sigma.clamp(0.0, span);
+            let [v, d1, _] = self.eval_inside(end);
+            return [v + d1 * (sigma - end), d1, 0.0];
+        }
+        self.eval_inside(sigma)
+    }
+
+    /// As [`UniformSpline::eval`] for σ in the knots' span.
+    fn eval_inside(&self, sigma: f64) -> [f64; 3] {
         let n = self.y.len();
         let span = self.h * (n - 1) as f64;
         let s = sigma.clamp(0.0, span);
@@ -122,9 +136,12 @@ impl PathGeometry {
         spacing: f64,
     ) -> Result<PathGeometry, GeometryError> {
         let n = positions.len().min(yaws.len());
-        if let Some(index) =
-            (0..n).find(|&i| positions[i].iter().chain([&yaws[i]]).any(|v| !v.is_finite()))
-        {
+        if let Some(index) = (0..n).find(|&i| {
+            positions[i]
+                .iter()
+                .chain([&yaws[i]])
+                .any(|v| !v.is_finite())
+        }) {
             return Err(GeometryError::NonFinite { index });
         }
         let mut sigma = Vec::with_capacity(n);
@@ -141,7 +158,7 @@ impl PathGeometry {
             sigma.push(total);
             kept.push(i);
         }
-        if !(total > 0.0) {
+        if total.is_nan() || total <= 0.0 {
             return Err(GeometryError::NoLength);
         }
         let knots = ((total / spacing).round() as usize).max(1);
@@ -159,7 +176,11 @@ impl PathGeometry {
                 j += 1;
             }
             let (s0, s1) = (sigma[j], sigma[(j + 1).min(sigma.len() - 1)]);
-            let w = if s1 > s0 { ((s - s0) / (s1 - s0)).clamp(0.0, 1.0) } else { 0.0 };
+            let w = if s1 > s0 {
+                ((s - s0) / (s1 - s0)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let (a, b) = (kept[j], kept[(j + 1).min(kept.len() - 1)]);
             for c in 0..3 {
                 values[c].push(positions[a][c] + w * (positions[b][c] - positions[a][c]));
@@ -197,7 +218,7 @@ impl PathGeometry {
         self.length
     }
 
-    /// The path at σ (clamped to [0, L]).
+    /// The path at σ (beyond [0, L], continued along the end's tangent and heading rate).
     pub fn at(&self, sigma: f64) -> PathSample {
         let [x, y, z, yaw] = self.channels.each_ref().map(|c| c.eval(sigma));
         PathSample {
