@@ -27,6 +27,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Recompute a saved run's metrics from its log (`log.csv` and `run.toml`).
     Metrics(cli::metrics::Args),
+    /// The whole inspection as one optimal-control problem: the energy bound (plan.csv, figures).
+    Plan(cli::plan::Args),
     /// Solve one instance of the paper's NLP (or an array of them) from a JSON case file.
     Solve(cli::solve::Args),
     /// Analyses of the problem: `eompc analyze convexity` runs the convexity test of §4.1.
@@ -43,6 +45,7 @@ fn main() -> ExitCode {
         Command::Trajectory(args) => cli::trajectory::run(args),
         Command::Simulate(args) => cli::simulate::run(args),
         Command::Solve(args) => cli::solve::run(args),
+        Command::Plan(args) => cli::plan::run(args),
         Command::Metrics(args) => cli::metrics::run(args),
         Command::Bench(args) => cli::bench::run(args),
         Command::Reproduce(args) => cli::reproduce::run(args),

@@ -1,5 +1,6 @@
 //! `eompc analyze`: analyses of the problem itself. `convexity` runs the test of §4.1 on the
-//! vehicle's B_T: the eigenvalues of ∇²p of p(f_T, ν) = f_Tᵀ B_Tᵀ ν and the verdict.
+//! vehicle's B_T: the eigenvalues of ∇²p of p(f_T, ν) = f_Tᵀ B_Tᵀ ν and the verdict. `trim`
+//! plans the inspection at several net buoyancies (ballast) and recommends the ballast.
 
 use super::CliError;
 use std::path::PathBuf;
@@ -15,6 +16,43 @@ pub struct Args {
 enum Analysis {
     /// The convexity test of §4.1: eigenvalues of the Hessian of p(f_T, ν) for the vehicle's B_T.
     Convexity(ConvexityArgs),
+    /// The plan's energy against the net buoyancy, and the ballast of least energy that keeps
+    /// the vehicle buoyant enough to surface on failure.
+    Trim(TrimArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct TrimArgs {
+    /// Net buoyancies B − W to plan at [N].
+    #[arg(long, value_delimiter = ',', default_values_t = [270.0, 150.0, 100.0, 50.0, 20.0, 0.0], allow_negative_numbers = true)]
+    nets: Vec<f64>,
+    /// Current speeds to plan in [m/s] (a current makes each plan ≈ 30× slower: its
+    /// derivatives take the dual-number path).
+    #[arg(long, value_delimiter = ',', default_values_t = [0.0])]
+    currents: Vec<f64>,
+    /// Direction the currents flow toward [degrees from +x toward +y].
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 90.0,
+        allow_negative_numbers = true
+    )]
+    current_direction: f64,
+    /// The least net buoyancy a recommended trim keeps [N].
+    #[arg(long, value_name = "N", default_value_t = 20.0)]
+    min_net: f64,
+    /// The planner's configuration (TOML) instead of the embedded `configs/plan.toml`.
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Override a planner field (repeatable), as `eompc plan --set`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+    /// Vehicle parameter file (TOML) instead of the embedded RexROV 2 preset.
+    #[arg(long, value_name = "FILE")]
+    vehicle: Option<PathBuf>,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -31,7 +69,85 @@ struct ConvexityArgs {
 pub fn run(args: Args) -> Result<(), CliError> {
     match args.analysis {
         Analysis::Convexity(a) => convexity(a),
+        Analysis::Trim(a) => trim(a),
     }
+}
+
+fn trim(args: TrimArgs) -> Result<(), CliError> {
+    for (name, values) in [("--nets", &args.nets), ("--currents", &args.currents)] {
+        if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+            return Err(CliError(format!(
+                "{name} must be finite numbers, got {values:?}"
+            )));
+        }
+    }
+    if args.currents.iter().any(|v| *v < 0.0) {
+        return Err(CliError(format!(
+            "--currents must be ≥ 0, got {:?}",
+            args.currents
+        )));
+    }
+    if !(args.min_net.is_finite() && args.current_direction.is_finite()) {
+        return Err(CliError(
+            "--min-net and --current-direction must be finite".into(),
+        ));
+    }
+    let config = super::plan::plan_config(args.config.as_deref(), &args.set)?;
+    let params = super::load::vehicle_params(args.vehicle.as_deref())?;
+    let reference = sim::scenario::ReferenceSpec::Preset("blue-endeavour".into());
+    let (mission, _) =
+        super::plan::mission(&config, &reference, params, [0.0, args.current_direction])?;
+    let currents: Vec<[f64; 3]> = args
+        .currents
+        .iter()
+        .map(|v| {
+            sim::current::OceanCurrent::horizontal(*v, args.current_direction).velocity_world()
+        })
+        .collect();
+    let rows = plan::trim::sweep(&config, &mission, &args.nets, &currents)
+        .map_err(|e| CliError(e.to_string()))?;
+    let best = plan::trim::recommended(&rows, args.min_net);
+    if args.json {
+        let value = serde_json::json!({ "rows": rows, "min_net_buoyancy_n": args.min_net, "recommended": best });
+        print!("{}", super::output::json(&value)?);
+        return Ok(());
+    }
+    println!("| current [m/s] | net buoyancy [N] | ballast [kg] | plan energy [Wh] | duration [s] | solve |");
+    println!("|---|---|---|---|---|---|");
+    for r in &rows {
+        println!(
+            "| {} | {} | {:.2} | {:.3} | {:.1} | {} ({:.0} s) |",
+            r.current_mps,
+            r.net_buoyancy_n,
+            r.ballast_kg,
+            r.energy_wh,
+            r.duration_s,
+            r.status,
+            r.solve_time_s
+        );
+    }
+    for b in &best {
+        let first = rows
+            .iter()
+            .find(|r| r.current_mps == b.current_mps && r.converged);
+        let saving = first.map(|f| (f.net_buoyancy_n, f.energy_wh - b.energy_wh));
+        println!(
+            "current {} m/s: least energy with ≥ {} N net buoyancy at {} N — ballast {:.2} kg, {:.3} Wh{}",
+            b.current_mps,
+            args.min_net,
+            b.net_buoyancy_n,
+            b.ballast_kg,
+            b.energy_wh,
+            saving.map(|(n, d)| format!(" ({d:.3} Wh less than at {n} N)")).unwrap_or_default()
+        );
+    }
+    if best.is_empty() {
+        println!(
+            "no converged trim keeps ≥ {} N of net buoyancy",
+            args.min_net
+        );
+    }
+    Ok(())
 }
 
 fn convexity(args: ConvexityArgs) -> Result<(), CliError> {

@@ -10,6 +10,7 @@ pub mod metrics;
 pub mod node;
 pub mod output;
 pub mod parse;
+pub mod plan;
 pub mod reproduce;
 pub mod sim_node;
 pub mod simulate;

@@ -7,6 +7,7 @@
 //!   beside the paper's ([`study::tables`]), Figs. 5–18 ([`study::figures`]), the convexity
 //!   test of §4.1 ([`study::convexity`]), the findings computed from the runs
 //!   ([`study::findings`]) and `report.md` ([`study::report`]).
+//! - [`plan`]: a whole-mission plan's figures (speed along the path, power, from above).
 //! - [`campaign`]: a fault campaign's `report.md` and figures (MAE CDF, energy histogram,
 //!   misses by fault).
 
@@ -15,6 +16,7 @@
 pub mod campaign;
 pub mod draw;
 pub mod error;
+pub mod plan;
 pub mod reference_csv;
 pub mod study;
 

@@ -1,0 +1,220 @@
+//! The planner's configuration (`configs/plan.toml`, embedded; overridable field by field):
+//! the inspection limits, the time grid, the cost's smoothing and regularisation, the duration
+//! search and the solver. Validated with errors that name the field.
+
+use mpc::inspection::InspectionLimits;
+use mpc::overrides::{apply_override, parse_toml};
+use mpc::ConfigError;
+use ocp::{HessianMode, Settings};
+use serde::{Deserialize, Serialize};
+
+/// The embedded default.
+pub const PLAN_TOML: &str = include_str!("../../../configs/plan.toml");
+
+/// Everything a plan is made from, but the path, the vehicle and the sea.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanConfig {
+    /// What the inspection allows.
+    pub inspection: InspectionLimits,
+    /// The time grid.
+    pub grid: GridConfig,
+    /// The cost's smoothing and regularisation.
+    pub cost: CostConfig,
+    /// The search of the mission's duration.
+    pub search: SearchConfig,
+    /// The interior-point solver.
+    pub solver: SolverConfig,
+}
+
+/// The time grid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GridConfig {
+    /// The stages' length at the time budget (s); N = ⌈T_budget / stage_s⌉ stages.
+    pub stage_s: f64,
+    /// RK4 substeps per stage.
+    pub substeps: usize,
+}
+
+/// The cost's smoothing and regularisation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CostConfig {
+    /// ε of the smoothed |f|^{3/2} (N).
+    pub thrust_eps_n: f64,
+    /// The along-track lag's weight (W/m²).
+    pub lag_weight_w_per_m2: f64,
+    /// The cross-track offset's weight (W/m²).
+    pub cross_weight_w_per_m2: f64,
+    /// The heading error's weight (W/rad²).
+    pub heading_weight_w_per_rad2: f64,
+    /// The objective in units of 1/scale joules for the solver (its barrier and tolerances
+    /// are set against the objective's size).
+    #[serde(default = "unit")]
+    pub objective_scale: f64,
+}
+
+fn unit() -> f64 {
+    1.0
+}
+
+/// The search of the mission's duration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SearchConfig {
+    /// The search runs on stages this many times longer (1: at full resolution).
+    pub coarse_factor: usize,
+    /// It stops when the bracket of T is this narrow (s).
+    pub time_tolerance_s: f64,
+}
+
+/// Solver options.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverConfig {
+    /// Convergence tolerance (IPOPT's `tol`).
+    pub tol: f64,
+    /// Iteration limit of one solve.
+    pub max_iter: usize,
+    /// Exact dynamics Hessian or Gauss–Newton.
+    pub hessian: HessianMode,
+    /// Print the solver's iteration log to standard error.
+    #[serde(default)]
+    pub verbose: bool,
+    /// The barrier parameter a solve from a primal guess starts at.
+    #[serde(default = "default_mu_warm")]
+    pub mu_warm: f64,
+    /// The barrier parameter a cold solve starts at (IPOPT's `mu_init`).
+    #[serde(default = "default_mu_init")]
+    pub mu_init: f64,
+}
+
+fn default_mu_init() -> f64 {
+    0.1
+}
+
+fn default_mu_warm() -> f64 {
+    1e-2
+}
+
+impl Default for PlanConfig {
+    fn default() -> Self {
+        Self::from_toml_str(PLAN_TOML, "configs/plan.toml")
+            .expect("the embedded plan config is valid")
+    }
+}
+
+fn error(source: &str, field: Option<String>, message: String) -> ConfigError {
+    ConfigError {
+        source: source.into(),
+        field,
+        message,
+    }
+}
+
+impl PlanConfig {
+    /// Parse and validate TOML.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ConfigError> {
+        Self::with_overrides(text, source, &[])
+    }
+
+    /// Parse, apply `key=value` overrides, validate.
+    pub fn with_overrides(
+        text: &str,
+        source: &str,
+        overrides: &[String],
+    ) -> Result<Self, ConfigError> {
+        let mut value = parse_toml(text, source)?;
+        for o in overrides {
+            apply_override(&mut value, o)
+                .map_err(|(field, message)| error(&format!("override `{o}`"), field, message))?;
+        }
+        let cfg: PlanConfig = value
+            .try_into()
+            .map_err(|e: toml::de::Error| error(source, None, e.message().to_string()))?;
+        cfg.validate()
+            .map_err(|(field, message)| error(source, Some(field), message))?;
+        Ok(cfg)
+    }
+
+    /// Check every value; the error names the field.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        self.inspection.validate()?;
+        let bad = |f: &str, m: String| Err((f.to_string(), m));
+        if !(self.grid.stage_s.is_finite() && self.grid.stage_s > 0.0 && self.grid.stage_s <= 5.0) {
+            return bad(
+                "grid.stage_s",
+                format!("must be in (0, 5] s, got {}", self.grid.stage_s),
+            );
+        }
+        if !(1..=32).contains(&self.grid.substeps) {
+            return bad(
+                "grid.substeps",
+                format!("must be 1 to 32, got {}", self.grid.substeps),
+            );
+        }
+        if !(self.cost.thrust_eps_n.is_finite() && self.cost.thrust_eps_n > 0.0) {
+            return bad(
+                "cost.thrust_eps_n",
+                format!("must be positive, got {}", self.cost.thrust_eps_n),
+            );
+        }
+        if !(self.cost.objective_scale.is_finite() && self.cost.objective_scale > 0.0) {
+            return bad(
+                "cost.objective_scale",
+                format!("must be positive, got {}", self.cost.objective_scale),
+            );
+        }
+        for (name, v) in [
+            ("cost.lag_weight_w_per_m2", self.cost.lag_weight_w_per_m2),
+            (
+                "cost.cross_weight_w_per_m2",
+                self.cost.cross_weight_w_per_m2,
+            ),
+            (
+                "cost.heading_weight_w_per_rad2",
+                self.cost.heading_weight_w_per_rad2,
+            ),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(name, format!("must be ≥ 0, got {v}"));
+            }
+        }
+        if !(1..=20).contains(&self.search.coarse_factor) {
+            return bad(
+                "search.coarse_factor",
+                format!("must be 1 to 20, got {}", self.search.coarse_factor),
+            );
+        }
+        if !(self.search.time_tolerance_s.is_finite() && self.search.time_tolerance_s > 0.0) {
+            return bad(
+                "search.time_tolerance_s",
+                format!("must be positive, got {}", self.search.time_tolerance_s),
+            );
+        }
+        if !(self.solver.tol.is_finite() && self.solver.tol > 0.0) {
+            return bad(
+                "solver.tol",
+                format!("must be > 0, got {}", self.solver.tol),
+            );
+        }
+        if self.solver.max_iter == 0 {
+            return bad("solver.max_iter", "must be at least 1".into());
+        }
+        Ok(())
+    }
+
+    /// The solver settings of one solve.
+    pub fn settings(&self) -> Settings {
+        Settings {
+            tol: self.solver.tol,
+            max_iter: self.solver.max_iter,
+            hessian: self.solver.hessian,
+            verbose: self.solver.verbose,
+            mu_warm: self.solver.mu_warm,
+            mu_init: self.solver.mu_init,
+            ..Settings::default()
+        }
+    }
+}

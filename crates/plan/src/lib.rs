@@ -1,0 +1,224 @@
+//! The whole net-pen inspection as one optimal-control problem (`eompc plan`): minimise the
+//! thrusters' electrical energy (Eq. 34 per thruster) over the whole path on the controllers'
+//! model — optionally in a known current — with the progress along the path and the timing
+//! free, within the inspection limits. Solved by our own `ocp` solver, whose Riccati
+//! recursion is linear in the number of stages: the 423 s preset at 0.2 s is 2 115 stages.
+//! Its energy is the bound a closed loop is judged against.
+//!
+//! The mission's duration T is chosen by a golden-section search on E(T) ([`search`]) on a
+//! coarser grid; the plan is then solved at full resolution at that T.
+#![deny(missing_docs)]
+#![allow(clippy::needless_range_loop)]
+
+pub mod check;
+pub mod config;
+pub mod guess;
+pub mod nlp;
+pub mod refine;
+pub mod search;
+pub mod solve;
+pub mod summary;
+pub mod trim;
+
+pub use check::{check_plan, PlanCheck};
+pub use config::PlanConfig;
+pub use nlp::PlanNlp;
+pub use refine::{refine, Refinement};
+pub use search::Sample;
+pub use solve::Solved;
+pub use summary::PlanSummary;
+
+use std::fmt;
+use std::time::Instant;
+
+use mpc::inspection::ThrusterPower;
+use ocp::{Solver, Start};
+use trajectory::PathGeometry;
+use uuv::power::PowerModel;
+use uuv::{Model, VehicleParams, NX};
+
+/// What a plan is made for: the path, the vehicle, the sea, the time budget.
+#[derive(Clone, Debug)]
+pub struct Mission {
+    /// The path by arc length.
+    pub geometry: PathGeometry,
+    /// The vehicle.
+    pub params: VehicleParams,
+    /// A constant current in {I} (m/s), known to the plan.
+    pub current_world: [f64; 3],
+    /// The time budget (s).
+    pub time_budget_s: f64,
+}
+
+/// A plan and how it was found.
+#[derive(Clone, Debug)]
+pub struct PlanOutcome {
+    /// The full-resolution solve at the chosen duration.
+    pub solved: Solved,
+    /// Stages of the full-resolution plan.
+    pub stages: usize,
+    /// E(T) of the search (on the coarse grid).
+    pub search: Vec<Sample>,
+    /// The duration search's interval [T_min, T_budget] (s).
+    pub interval_s: [f64; 2],
+    /// Wall time of the whole planning (s).
+    pub solve_time_s: f64,
+}
+
+/// Why no plan could be made.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlanError {
+    /// The vehicle parameters are invalid.
+    Vehicle(String),
+    /// The solver could not be set up.
+    Setup(String),
+    /// A value makes no sense.
+    Mission(String),
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlanError::Vehicle(m) => write!(f, "vehicle: {m}"),
+            PlanError::Setup(m) => write!(f, "solver: {m}"),
+            PlanError::Mission(m) => write!(f, "mission: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+/// The starting state: at rest and level on the path's start, heading on the path's.
+pub fn start_state(geometry: &PathGeometry) -> [f64; NX] {
+    let p = geometry.at(0.0);
+    let mut s = [0.0; NX];
+    s[..3].copy_from_slice(&p.position);
+    s[5] = p.yaw;
+    s
+}
+
+/// The NLP of `mission` on `stages` stages.
+pub fn mission_nlp(
+    config: &PlanConfig,
+    mission: &Mission,
+    stages: usize,
+) -> Result<PlanNlp, PlanError> {
+    let model =
+        Model::controller(&mission.params).map_err(|e| PlanError::Vehicle(e.to_string()))?;
+    let power = PowerModel::from_params(&mission.params);
+    Ok(PlanNlp::new(
+        model,
+        mission.geometry.clone(),
+        config.inspection.clone(),
+        stages,
+        mission.time_budget_s / stages as f64,
+        config.grid.substeps,
+        ThrusterPower::new(&power, config.cost.thrust_eps_n),
+        nlp::Regularisation {
+            lag: config.cost.lag_weight_w_per_m2,
+            cross: config.cost.cross_weight_w_per_m2,
+            heading: nlp::heading_weight(
+                config.inspection.heading_band(),
+                config.cost.heading_weight_w_per_rad2,
+            ),
+        },
+        start_state(&mission.geometry),
+        mission.current_world,
+    ))
+}
+
+/// The NLP of `mission` on `stages` stages, its objective scaled as configured.
+pub(crate) fn scaled_nlp(
+    config: &PlanConfig,
+    mission: &Mission,
+    stages: usize,
+) -> Result<PlanNlp, PlanError> {
+    let mut nlp = mission_nlp(config, mission, stages)?;
+    nlp.set_objective_scale(config.cost.objective_scale);
+    Ok(nlp)
+}
+
+/// The most stages a plan may have (≈ 50 MB of solver memory per 10 000 stages).
+pub const MAX_STAGES: usize = 100_000;
+
+/// Stages of the full-resolution plan: ⌈T_budget / stage_s⌉.
+pub fn full_stages(config: &PlanConfig, mission: &Mission) -> usize {
+    (mission.time_budget_s / config.grid.stage_s - 1e-9)
+        .ceil()
+        .max(1.0) as usize
+}
+
+/// Plan `mission`.
+pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanError> {
+    let started = Instant::now();
+    let budget = mission.time_budget_s;
+    if !(budget.is_finite() && budget > 0.0) {
+        return Err(PlanError::Mission(format!(
+            "the time budget must be positive, got {budget} s"
+        )));
+    }
+    let power = PowerModel::from_params(&mission.params);
+    let model =
+        Model::controller(&mission.params).map_err(|e| PlanError::Vehicle(e.to_string()))?;
+    let stages = full_stages(config, mission);
+    if stages > MAX_STAGES {
+        return Err(PlanError::Mission(format!(
+            "{budget} s at grid.stage_s = {} s is {stages} stages, more than {MAX_STAGES}",
+            config.grid.stage_s
+        )));
+    }
+    let coarse = stages.div_ceil(config.search.coarse_factor).max(2);
+    let length = mission.geometry.length();
+    // Covering L at the speed cap, with time to speed up and to slow down.
+    let t_min = (length / config.inspection.max_ground_speed_mps + 4.0).min(budget);
+
+    let cap = config.inspection.max_ground_speed_mps;
+    let timing = guess::Timing::new(&mission.geometry, cap, budget);
+    let start = |stages: usize| {
+        guess::kinematic(
+            &mission.geometry,
+            &model,
+            &timing,
+            stages,
+            budget,
+            config.inspection.thrust_bound_n,
+            &mission.current_world,
+        )
+    };
+    let settings = config.settings();
+    let mut fine = scaled_nlp(config, mission, stages)?;
+    let mut fine_solver =
+        Solver::new(&fine, settings.clone()).map_err(|e| PlanError::Setup(e.to_string()))?;
+    let (best, samples) = if budget - t_min > config.search.time_tolerance_s {
+        // The duration on a coarser grid, from the centre line at the capped timing; the plan
+        // then from the coarse solution at that duration, resampled.
+        let mut nlp = scaled_nlp(config, mission, coarse)?;
+        let mut solver =
+            Solver::new(&nlp, settings).map_err(|e| PlanError::Setup(e.to_string()))?;
+        let start = start(coarse);
+        solve::set_primal(&mut solver, coarse, |k| start[k].clone());
+        let mut search = search::Search::new(&mut nlp, &mut solver, power);
+        let best = search.minimise(t_min, budget, config.search.time_tolerance_s);
+        let samples = search.samples();
+        search.restore(best);
+        drop(search);
+        let coarse_solver = &solver;
+        solve::set_primal(&mut fine_solver, stages, |k| {
+            solve::resample(coarse_solver, coarse, stages, k)
+        });
+        (best, samples)
+    } else {
+        // No room to choose the duration: the whole budget, from the centre line at the capped timing.
+        let start = start(stages);
+        solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
+        (budget, Vec::new())
+    };
+    let solved = solve::solve(&mut fine, &mut fine_solver, best, Start::Cold, &power);
+    Ok(PlanOutcome {
+        solved,
+        stages,
+        search: samples,
+        interval_s: [t_min, budget],
+        solve_time_s: started.elapsed().as_secs_f64(),
+    })
+}

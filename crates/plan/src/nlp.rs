@@ -1,0 +1,541 @@
+//! The whole mission as one multi-stage OCP on N stages of h = T/N seconds:
+//!
+//! ```text
+//! min  Σ_k h [Σ_j P̃(f_j,k) + w_lag lag_k²]                   (Eq. 34 per thruster, smoothed)
+//! s.t. ζ_{k+1} = F(ζ_k, f_k; h)    RK4 of the controllers' model (in a known current)
+//!      σ_{k+1} = σ_k + h v_k,   0 ≤ v_k                        (progress along the path)
+//!      ‖p_k − P(σ_k)‖ ≤ d,  ‖v_k‖ ≤ v_max,  |ψ_k − ψ_path(σ_k)| ≤ band,  |φ|, |θ| ≤ a_max,
+//!      |f_j| ≤ f_max,  σ_N ≈ L,  ν_N ≈ 0,  (ζ_0, σ_0) = (start at rest, 0)
+//! ```
+//!
+//! The end (σ_N = L at rest) is a box of [`END_TOLERANCE`] on the last stage's bounds, not
+//! seven equality rows: the solver's exact equality rows weigh the Hessian by ρ GᵀG, which on
+//! a long horizon near the optimum spoils the Riccati's pivots.
+//!
+//! Stage k < N holds z = (ζ, σ, f, v) (13 states, 7 inputs), the last one (ζ, σ).
+
+use mpc::inspection::{corridor, CorridorPoint, InspectionLimits, StageIndex, ThrusterPower};
+use ocp::{EvalError, OcpProblem, StageDims};
+use trajectory::PathGeometry;
+use uuv::{Model, NU, NX};
+
+/// States per stage: ζ and σ.
+pub const STATES: usize = NX + 1;
+/// Inputs per stage: f and v = σ̇.
+pub const INPUTS: usize = NU + 1;
+/// Where σ is in z_k.
+pub const SIGMA: usize = NX;
+/// Where f starts in z_k (k < N).
+pub const THRUST: usize = STATES;
+/// Where v = σ̇ is in z_k (k < N).
+pub const PROGRESS_RATE: usize = STATES + NU;
+/// How closely the plan ends at the path's end at rest: σ_N within this of L (m), ν_N within
+/// this of 0 (m/s, rad/s).
+pub const END_TOLERANCE: f64 = 0.01;
+/// The narrowest heading band the plan enforces as a constraint (rad): 2°. A band of 0 (the
+/// study's yaw law) is this inequality plus a penalty that keeps the heading near the path's
+/// ([`heading_weight`]), not an equality at every stage: the solver's exact equality rows are
+/// made for a few terminal rows (one Schur complement over all of them), and a near-equality
+/// inequality at every stage is a boundary an interior-point method can only crawl along.
+pub const MIN_HEADING_BAND: f64 = 2.0 * std::f64::consts::PI / 180.0;
+
+/// What the heading error costs at the edge of a narrow band (W): the heading weight is at
+/// least this over the band² (0.5 W at 1° off a 2° band).
+pub const HEADING_EDGE_COST_W: f64 = 2.0;
+
+/// The heading error's weight (W/rad²) for a band (rad) and the configured weight: at least
+/// [`HEADING_EDGE_COST_W`] at the edge of the enforced band.
+pub fn heading_weight(band: f64, configured: f64) -> f64 {
+    let band = band.max(MIN_HEADING_BAND);
+    configured.max(HEADING_EDGE_COST_W / (band * band))
+}
+
+const IDX: StageIndex = StageIndex {
+    zeta: 0,
+    sigma: SIGMA,
+};
+
+/// The regularisation's weights, per second (W per unit²).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Regularisation {
+    /// Along-track lag (W/m²).
+    pub lag: f64,
+    /// Cross-track offset (W/m²).
+    pub cross: f64,
+    /// Heading error (W/rad²).
+    pub heading: f64,
+}
+
+/// The columns of z_k the regularisation depends on: x, y, z, ψ, σ.
+const REG_COLS: [usize; 5] = [0, 1, 2, 5, SIGMA];
+
+impl Regularisation {
+    /// Value, gradient over [`REG_COLS`] and a Gauss–Newton Hessian (PSD) of
+    /// w_l lag² + w_c ‖e_⊥‖² + w_ψ (ψ − ψ_path)² at `c`.
+    fn eval(&self, c: &CorridorPoint, heading_error: f64) -> (f64, [f64; 5], [[f64; 5]; 5]) {
+        let t = &c.path.tangent;
+        let lag = c.lag();
+        let (dl_dp, dl_ds) = c.lag_gradient();
+        let cross = c.cross();
+        let tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+        let cross2 = cross.iter().map(|v| v * v).sum::<f64>();
+        let mut value = self.lag * lag * lag + self.cross * cross2;
+        let mut grad = [0.0; 5];
+        let mut hess = [[0.0; 5]; 5];
+        let dl = [dl_dp[0], dl_dp[1], dl_dp[2], 0.0, dl_ds];
+        for a in 0..5 {
+            grad[a] += 2.0 * self.lag * lag * dl[a];
+            for b in 0..5 {
+                hess[a][b] += 2.0 * self.lag * dl[a] * dl[b];
+            }
+        }
+        let ec: f64 = (0..3).map(|i| c.offset[i] * c.path.curvature[i]).sum();
+        for i in 0..3 {
+            grad[i] += 2.0 * self.cross * cross[i];
+            for j in 0..3 {
+                let proj = if i == j { 1.0 } else { 0.0 } - t[i] * t[j] / tt.max(1e-12);
+                hess[i][j] += 2.0 * self.cross * proj;
+            }
+        }
+        grad[4] += -2.0 * self.cross * lag * (1.0 - tt + ec);
+        let dh = [0.0, 0.0, 0.0, 1.0, -c.path.yaw_rate];
+        value += self.heading * heading_error * heading_error;
+        for a in 0..5 {
+            grad[a] += 2.0 * self.heading * heading_error * dh[a];
+            for b in 0..5 {
+                hess[a][b] += 2.0 * self.heading * dh[a] * dh[b];
+            }
+        }
+        (value, grad, hess)
+    }
+}
+
+/// The mission's NLP at one duration.
+#[derive(Clone, Debug)]
+pub struct PlanNlp {
+    model: Model,
+    geometry: PathGeometry,
+    limits: InspectionLimits,
+    stages: usize,
+    h: f64,
+    substeps: usize,
+    power: ThrusterPower,
+    weights: Regularisation,
+    start: [f64; NX],
+    current: [f64; 3],
+    /// The largest progress rate (m/s).
+    max_progress_rate: f64,
+    /// The objective's scale (1: joules).
+    objective_scale: f64,
+}
+
+impl PlanNlp {
+    /// The NLP of a mission of `stages` stages of `h` seconds along `geometry`, from `start`
+    /// (at rest on the path's start), in the world-frame `current`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        model: Model,
+        geometry: PathGeometry,
+        limits: InspectionLimits,
+        stages: usize,
+        h: f64,
+        substeps: usize,
+        power: ThrusterPower,
+        weights: Regularisation,
+        start: [f64; NX],
+        current: [f64; 3],
+    ) -> PlanNlp {
+        let max_progress_rate = 2.0 * limits.max_ground_speed_mps + 0.5;
+        PlanNlp {
+            model,
+            geometry,
+            limits,
+            stages,
+            h,
+            substeps,
+            power,
+            weights,
+            start,
+            current,
+            max_progress_rate,
+            objective_scale: 1.0,
+        }
+    }
+
+    /// The stage length h (s).
+    pub fn stage_length(&self) -> f64 {
+        self.h
+    }
+
+    /// Set the stage length (the mission's duration over N).
+    pub fn set_stage_length(&mut self, h: f64) {
+        self.h = h;
+    }
+
+    /// The number of stages N.
+    pub fn stages(&self) -> usize {
+        self.stages
+    }
+
+    /// The path.
+    pub fn geometry(&self) -> &PathGeometry {
+        &self.geometry
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The world-frame current (m/s).
+    pub fn current(&self) -> [f64; 3] {
+        self.current
+    }
+
+    fn has_current(&self) -> bool {
+        self.current != [0.0; 3]
+    }
+
+    fn zeta_f(x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
+        let zeta: [f64; NX] = x[..NX].try_into().expect("12 states");
+        let f: [f64; NU] = u[..NU].try_into().expect("6 thrusts");
+        (zeta, f)
+    }
+
+    /// z_k = (x, u) as one vector (20 entries at most).
+    fn stage_vector(x: &[f64], u: &[f64]) -> [f64; STATES + INPUTS] {
+        let mut z = [0.0; STATES + INPUTS];
+        z[..x.len()].copy_from_slice(x);
+        z[x.len()..x.len() + u.len()].copy_from_slice(u);
+        z
+    }
+
+    fn write_jacobian(&self, ij: &uuv::IntervalJacobian, next: &mut [f64], jac: &mut [f64]) {
+        let nz = STATES + INPUTS;
+        let rows = STATES;
+        jac[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
+        next[..NX].copy_from_slice(&ij.x_next);
+        for c in 0..NX {
+            for r in 0..NX {
+                jac[c * rows + r] = ij.a[(r, c)];
+            }
+        }
+        for c in 0..NU {
+            for r in 0..NX {
+                jac[(THRUST + c) * rows + r] = ij.b[(r, c)];
+            }
+        }
+        jac[SIGMA * rows + SIGMA] = 1.0;
+        jac[PROGRESS_RATE * rows + SIGMA] = self.h;
+    }
+
+    /// The weight of a stage's power in the objective: its length h times the objective's
+    /// scale.
+    fn w(&self) -> f64 {
+        self.h * self.objective_scale
+    }
+
+    /// Scale the objective by `factor` (the plan's energy is reported unscaled).
+    pub fn set_objective_scale(&mut self, factor: f64) {
+        self.objective_scale = factor;
+    }
+
+    fn terminal(&self, k: usize) -> bool {
+        k == self.stages
+    }
+}
+
+impl OcpProblem for PlanNlp {
+    fn horizon(&self) -> usize {
+        self.stages
+    }
+
+    fn dims(&self, k: usize) -> StageDims {
+        let ng = if k == 0 { 0 } else { corridor::ROWS };
+        StageDims {
+            nx: STATES,
+            nu: if self.terminal(k) { 0 } else { INPUTS },
+            ng,
+        }
+    }
+
+    fn initial_state(&self, x0: &mut [f64]) {
+        x0[..NX].copy_from_slice(&self.start);
+        x0[SIGMA] = 0.0;
+    }
+
+    fn bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
+        lower.iter_mut().for_each(|v| *v = f64::NEG_INFINITY);
+        upper.iter_mut().for_each(|v| *v = f64::INFINITY);
+        let a = self.limits.max_roll_pitch();
+        for i in [3, 4] {
+            lower[i] = -a;
+            upper[i] = a;
+        }
+        let length = self.geometry.length();
+        lower[SIGMA] = -1.0;
+        upper[SIGMA] = length + 1.0;
+        if self.terminal(k) {
+            lower[SIGMA] = length - END_TOLERANCE;
+            for i in 6..NX {
+                lower[i] = -END_TOLERANCE;
+                upper[i] = END_TOLERANCE;
+            }
+        } else {
+            for j in 0..NU {
+                lower[THRUST + j] = -self.limits.thrust_bound_n;
+                upper[THRUST + j] = self.limits.thrust_bound_n;
+            }
+            lower[PROGRESS_RATE] = 0.0;
+            upper[PROGRESS_RATE] = self.max_progress_rate;
+        }
+    }
+
+    fn path_bounds(&self, _k: usize, lower: &mut [f64], upper: &mut [f64]) {
+        let d = self.limits.cross_track_m;
+        let v = self.limits.max_ground_speed_mps;
+        let band = self.limits.heading_band().max(MIN_HEADING_BAND);
+        lower[corridor::DISTANCE] = f64::NEG_INFINITY;
+        upper[corridor::DISTANCE] = d * d;
+        lower[corridor::SPEED] = f64::NEG_INFINITY;
+        upper[corridor::SPEED] = v * v;
+        lower[corridor::HEADING] = -band;
+        upper[corridor::HEADING] = band;
+    }
+
+    fn dynamics(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        next: &mut [f64],
+        jac: Option<&mut [f64]>,
+    ) -> Result<(), EvalError> {
+        let (zeta, f) = Self::zeta_f(x, u);
+        match jac {
+            None => {
+                let xn = if self.has_current() {
+                    uuv::rk4::generic::interval_in_current(
+                        &self.model,
+                        &zeta,
+                        &f,
+                        self.h,
+                        self.substeps,
+                        &self.current,
+                    )
+                } else {
+                    uuv::interval(&self.model, &zeta, &f, self.h, self.substeps)
+                };
+                next[..NX].copy_from_slice(&xn);
+            }
+            Some(jac) => {
+                let ij = if self.has_current() {
+                    uuv::rk4::generic::interval_jacobian_in_current(
+                        &self.model,
+                        &zeta,
+                        &f,
+                        self.h,
+                        self.substeps,
+                        &self.current,
+                    )
+                } else {
+                    uuv::interval_jacobian(&self.model, &zeta, &f, self.h, self.substeps)
+                };
+                self.write_jacobian(&ij, next, jac);
+            }
+        }
+        next[SIGMA] = x[SIGMA] + self.h * u[NU];
+        if next[..STATES].iter().any(|v| !v.is_finite()) {
+            return Err(EvalError {
+                function: "dynamics",
+                stage: k,
+                message: "non-finite state".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn dynamics_with_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        next: &mut [f64],
+        jac: &mut [f64],
+        hess: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        if self.has_current() {
+            self.dynamics(k, x, u, next, Some(jac))?;
+            return self.add_dynamics_hessian(k, x, u, m, hess);
+        }
+        let (zeta, f) = Self::zeta_f(x, u);
+        let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
+        let (ij, h) =
+            uuv::interval_jacobian_hessian(&self.model, &zeta, &f, self.h, self.substeps, &lambda);
+        self.write_jacobian(&ij, next, jac);
+        add_interval_hessian(&h, hess);
+        next[SIGMA] = x[SIGMA] + self.h * u[NU];
+        if next[..STATES].iter().any(|v| !v.is_finite()) {
+            return Err(EvalError {
+                function: "dynamics",
+                stage: k,
+                message: "non-finite state".into(),
+            });
+        }
+        Ok(true)
+    }
+
+    fn add_dynamics_hessian(
+        &self,
+        _k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        hess: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        let (zeta, f) = Self::zeta_f(x, u);
+        let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
+        let h = if self.has_current() {
+            uuv::rk4::generic::interval_hessian_in_current(
+                &self.model,
+                &zeta,
+                &f,
+                self.h,
+                self.substeps,
+                &lambda,
+                &self.current,
+            )
+        } else {
+            uuv::interval_hessian(&self.model, &zeta, &f, self.h, self.substeps, &lambda)
+        };
+        add_interval_hessian(&h, hess);
+        Ok(true)
+    }
+
+    fn cost(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        grad: Option<&mut [f64]>,
+    ) -> Result<f64, EvalError> {
+        let z = Self::stage_vector(x, u);
+        let nz = x.len() + u.len();
+        let mut grad = grad;
+        if let Some(g) = grad.as_deref_mut() {
+            g[..nz].iter_mut().for_each(|v| *v = 0.0);
+        }
+        let mut value = 0.0;
+        if k > 0 {
+            let c = CorridorPoint::at(&self.geometry, IDX, &z);
+            let (v, g_reg, _) = self.weights.eval(&c, c.heading_error(IDX, &z));
+            value += self.w() * v;
+            if let Some(g) = grad.as_deref_mut() {
+                for (a, col) in REG_COLS.iter().enumerate() {
+                    g[*col] += self.w() * g_reg[a];
+                }
+            }
+        }
+        if !self.terminal(k) {
+            for j in 0..NU {
+                let (p, dp, _) = self.power.eval(z[THRUST + j]);
+                value += self.w() * p;
+                if let Some(g) = grad.as_deref_mut() {
+                    g[THRUST + j] += self.w() * dp;
+                }
+            }
+        }
+        if !value.is_finite() {
+            return Err(EvalError {
+                function: "cost",
+                stage: k,
+                message: "non-finite energy".into(),
+            });
+        }
+        Ok(value)
+    }
+
+    /// Exact for the energy; Gauss–Newton for the regularisation.
+    fn add_cost_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        hess: &mut [f64],
+    ) -> Result<(), EvalError> {
+        let z = Self::stage_vector(x, u);
+        let nz = x.len() + u.len();
+        let at = |r: usize, c: usize| c * nz + r;
+        if k > 0 {
+            let c = CorridorPoint::at(&self.geometry, IDX, &z);
+            let (_, _, h_reg) = self.weights.eval(&c, c.heading_error(IDX, &z));
+            for (a, ca) in REG_COLS.iter().enumerate() {
+                for (b, cb) in REG_COLS.iter().enumerate() {
+                    hess[at(*ca, *cb)] += self.w() * h_reg[a][b];
+                }
+            }
+        }
+        if !self.terminal(k) {
+            for j in 0..NU {
+                let (_, _, d2) = self.power.eval(z[THRUST + j]);
+                hess[at(THRUST + j, THRUST + j)] += self.w() * d2;
+            }
+        }
+        Ok(())
+    }
+
+    fn path(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        g: &mut [f64],
+        jac: Option<&mut [f64]>,
+    ) -> Result<(), EvalError> {
+        if k == 0 {
+            return Ok(());
+        }
+        let z = Self::stage_vector(x, u);
+        let nz = x.len() + u.len();
+        let rows = g.len();
+        let c = CorridorPoint::at(&self.geometry, IDX, &z);
+        let mut jac = jac;
+        if let Some(j) = jac.as_deref_mut() {
+            j[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
+        }
+        c.constraints(IDX, &z, g, jac.map(|j| (j, rows)));
+        Ok(())
+    }
+
+    fn add_path_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        hess: &mut [f64],
+    ) -> Result<(), EvalError> {
+        if k == 0 {
+            return Ok(());
+        }
+        let z = Self::stage_vector(x, u);
+        let nz = x.len() + u.len();
+        CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(IDX, &m[..corridor::ROWS], hess, nz);
+        Ok(())
+    }
+}
+
+/// Add the interval's 18×18 ∇²(λᵀF) (order (ζ, f)) to a stage's nz × nz block.
+fn add_interval_hessian(h: &uuv::IntervalHessian, hess: &mut [f64]) {
+    let nz = STATES + INPUTS;
+    let map = |i: usize| if i < NX { i } else { THRUST + i - NX };
+    for j in 0..NX + NU {
+        for i in 0..NX + NU {
+            let v = h[(i, j)];
+            if v != 0.0 {
+                hess[map(j) * nz + map(i)] += v;
+            }
+        }
+    }
+}

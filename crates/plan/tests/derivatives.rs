@@ -1,0 +1,101 @@
+//! Every derivative the mission's NLP gives the solver against central finite differences, on
+//! the preset's path (its corners included), with and without a current. The cost Hessian is
+//! exact for the energy and Gauss–Newton for the regularisation, so it is compared where the
+//! regularisation's residuals vanish (on the centre line at the path's heading), and
+//! everything else also at points moved off it.
+
+use ocp::{check_derivatives, OcpProblem};
+use plan::{guess, mission_nlp, Mission, PlanConfig};
+
+/// The differences' relative step: small, since σ runs to 117 m and the regularisation is
+/// strongly cubic in σ at the turns (truncation ∝ step²).
+const STEP: f64 = 1e-7;
+
+fn mission(current: [f64; 3]) -> Mission {
+    let traj = trajectory::preset("blue-endeavour")
+        .unwrap()
+        .trajectory()
+        .unwrap();
+    Mission {
+        geometry: trajectory::PathGeometry::from_trajectory(&traj).unwrap(),
+        params: uuv::VehicleParams::rexrov2().unwrap(),
+        current_world: current,
+        time_budget_s: traj.duration(),
+    }
+}
+
+/// Stage points of the starting guess, moved by `offset` × a fixed pattern.
+fn points(
+    nlp: &impl OcpProblem,
+    m: &Mission,
+    stages: usize,
+    offset: f64,
+) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let model = uuv::Model::controller(&m.params).unwrap();
+    let timing = guess::Timing::new(&m.geometry, 0.28, m.time_budget_s);
+    let z = guess::kinematic(
+        &m.geometry,
+        &model,
+        &timing,
+        stages,
+        m.time_budget_s,
+        800.0,
+        &m.current_world,
+    );
+    let mut xs = Vec::new();
+    let mut us = Vec::new();
+    for (k, zk) in z.iter().enumerate() {
+        let nx = nlp.dims(k).nx;
+        let mut zk = zk.clone();
+        for (i, v) in zk.iter_mut().enumerate() {
+            *v += offset * (((k * 31 + i * 17) % 13) as f64 / 13.0 - 0.5);
+        }
+        xs.push(zk[..nx].to_vec());
+        us.push(zk[nx..].to_vec());
+    }
+    (xs, us)
+}
+
+fn check(current: [f64; 3]) {
+    // In joules: the energy's gradient then sets each block's scale, against which the
+    // differences' truncation error (the path's curvature makes the regularisation strongly
+    // cubic in σ) is small.
+    let config = PlanConfig::with_overrides(
+        plan::config::PLAN_TOML,
+        "plan.toml",
+        &["cost.objective_scale=1".into()],
+    )
+    .unwrap();
+    let m = mission(current);
+    let stages = 40;
+    // stages of 0.2 s; the points spread over the whole path
+    let nlp = mission_nlp(
+        &config,
+        &Mission {
+            time_budget_s: 0.2 * stages as f64,
+            ..m.clone()
+        },
+        stages,
+    )
+    .unwrap();
+    let (xs, us) = points(&nlp, &m, stages, 0.0);
+    let on_line = check_derivatives(&nlp, &xs, &us, STEP).unwrap();
+    println!("on the centre line: {on_line:?}");
+    assert!(on_line.worst() < 1e-5, "on the centre line: {on_line:?}");
+    let (xs, us) = points(&nlp, &m, stages, 0.1);
+    let off = check_derivatives(&nlp, &xs, &us, STEP).unwrap();
+    println!("off the centre line: {off:?}");
+    let mut exact = off;
+    exact.cost_hessian = 0.0; // Gauss–Newton off the line, by design
+    assert!(exact.worst() < 1e-5, "off the centre line: {off:?}");
+}
+
+#[test]
+fn derivatives_match_finite_differences_without_current() {
+    check([0.0; 3]);
+}
+
+#[test]
+fn derivatives_match_finite_differences_in_a_current() {
+    check([0.3, 0.4, 0.0]);
+}
