@@ -74,7 +74,7 @@ impl PlanCheck {
             self.max_heading_error_deg,
             limits
                 .heading_band()
-                .max(crate::nlp::MIN_HEADING_BAND)
+                .max(mpc::inspection::path_nlp::MIN_HEADING_BAND)
                 .to_degrees(),
         );
         over(
@@ -87,7 +87,7 @@ impl PlanCheck {
         over(
             "distance to the end (m)",
             self.end_distance_m,
-            limits.cross_track_m + crate::nlp::END_TOLERANCE,
+            limits.cross_track_m + mpc::inspection::path_nlp::END_TOLERANCE,
         );
         v
     }

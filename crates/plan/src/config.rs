@@ -2,7 +2,7 @@
 //! the inspection limits, the time grid, the cost's smoothing and regularisation, the duration
 //! search and the solver. Validated with errors that name the field.
 
-use mpc::inspection::InspectionLimits;
+use mpc::inspection::{InspectionLimits, PathCost};
 use mpc::overrides::{apply_override, parse_toml};
 use mpc::ConfigError;
 use ocp::{HessianMode, Settings};
@@ -20,7 +20,7 @@ pub struct PlanConfig {
     /// The time grid.
     pub grid: GridConfig,
     /// The cost's smoothing and regularisation.
-    pub cost: CostConfig,
+    pub cost: PathCost,
     /// The search of the mission's duration.
     pub search: SearchConfig,
     /// The interior-point solver.
@@ -35,28 +35,6 @@ pub struct GridConfig {
     pub stage_s: f64,
     /// RK4 substeps per stage.
     pub substeps: usize,
-}
-
-/// The cost's smoothing and regularisation.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CostConfig {
-    /// ε of the smoothed |f|^{3/2} (N).
-    pub thrust_eps_n: f64,
-    /// The along-track lag's weight (W/m²).
-    pub lag_weight_w_per_m2: f64,
-    /// The cross-track offset's weight (W/m²).
-    pub cross_weight_w_per_m2: f64,
-    /// The heading error's weight (W/rad²).
-    pub heading_weight_w_per_rad2: f64,
-    /// The objective in units of 1/scale joules for the solver (its barrier and tolerances
-    /// are set against the objective's size).
-    #[serde(default = "unit")]
-    pub objective_scale: f64,
-}
-
-fn unit() -> f64 {
-    1.0
 }
 
 /// The search of the mission's duration.
@@ -154,33 +132,7 @@ impl PlanConfig {
                 format!("must be 1 to 32, got {}", self.grid.substeps),
             );
         }
-        if !(self.cost.thrust_eps_n.is_finite() && self.cost.thrust_eps_n > 0.0) {
-            return bad(
-                "cost.thrust_eps_n",
-                format!("must be positive, got {}", self.cost.thrust_eps_n),
-            );
-        }
-        if !(self.cost.objective_scale.is_finite() && self.cost.objective_scale > 0.0) {
-            return bad(
-                "cost.objective_scale",
-                format!("must be positive, got {}", self.cost.objective_scale),
-            );
-        }
-        for (name, v) in [
-            ("cost.lag_weight_w_per_m2", self.cost.lag_weight_w_per_m2),
-            (
-                "cost.cross_weight_w_per_m2",
-                self.cost.cross_weight_w_per_m2,
-            ),
-            (
-                "cost.heading_weight_w_per_rad2",
-                self.cost.heading_weight_w_per_rad2,
-            ),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return bad(name, format!("must be ≥ 0, got {v}"));
-            }
-        }
+        self.cost.validate()?;
         if !(1..=20).contains(&self.search.coarse_factor) {
             return bad(
                 "search.coarse_factor",

@@ -13,7 +13,6 @@
 pub mod check;
 pub mod config;
 pub mod guess;
-pub mod nlp;
 pub mod refine;
 pub mod search;
 pub mod solve;
@@ -22,7 +21,7 @@ pub mod trim;
 
 pub use check::{check_plan, PlanCheck};
 pub use config::PlanConfig;
-pub use nlp::PlanNlp;
+pub use mpc::inspection::PathNlp;
 pub use refine::{refine, Refinement};
 pub use search::Sample;
 pub use solve::Solved;
@@ -31,7 +30,6 @@ pub use summary::PlanSummary;
 use std::fmt;
 use std::time::Instant;
 
-use mpc::inspection::ThrusterPower;
 use ocp::{Solver, Start};
 use trajectory::PathGeometry;
 use uuv::power::PowerModel;
@@ -97,45 +95,25 @@ pub fn start_state(geometry: &PathGeometry) -> [f64; NX] {
     s
 }
 
-/// The NLP of `mission` on `stages` stages.
+/// The NLP of `mission` on `stages` stages, its objective scaled as configured.
 pub fn mission_nlp(
     config: &PlanConfig,
     mission: &Mission,
     stages: usize,
-) -> Result<PlanNlp, PlanError> {
+) -> Result<PathNlp, PlanError> {
     let model =
         Model::controller(&mission.params).map_err(|e| PlanError::Vehicle(e.to_string()))?;
-    let power = PowerModel::from_params(&mission.params);
-    Ok(PlanNlp::new(
+    Ok(config.cost.nlp(
         model,
+        &PowerModel::from_params(&mission.params),
         mission.geometry.clone(),
-        config.inspection.clone(),
+        &config.inspection,
         stages,
         mission.time_budget_s / stages as f64,
         config.grid.substeps,
-        ThrusterPower::new(&power, config.cost.thrust_eps_n),
-        nlp::Regularisation {
-            lag: config.cost.lag_weight_w_per_m2,
-            cross: config.cost.cross_weight_w_per_m2,
-            heading: nlp::heading_weight(
-                config.inspection.heading_band(),
-                config.cost.heading_weight_w_per_rad2,
-            ),
-        },
         start_state(&mission.geometry),
         mission.current_world,
     ))
-}
-
-/// The NLP of `mission` on `stages` stages, its objective scaled as configured.
-pub(crate) fn scaled_nlp(
-    config: &PlanConfig,
-    mission: &Mission,
-    stages: usize,
-) -> Result<PlanNlp, PlanError> {
-    let mut nlp = mission_nlp(config, mission, stages)?;
-    nlp.set_objective_scale(config.cost.objective_scale);
-    Ok(nlp)
 }
 
 /// The most stages a plan may have (≈ 50 MB of solver memory per 10 000 stages).
@@ -186,13 +164,13 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
         )
     };
     let settings = config.settings();
-    let mut fine = scaled_nlp(config, mission, stages)?;
+    let mut fine = mission_nlp(config, mission, stages)?;
     let mut fine_solver =
         Solver::new(&fine, settings.clone()).map_err(|e| PlanError::Setup(e.to_string()))?;
     let (best, samples) = if budget - t_min > config.search.time_tolerance_s {
         // The duration on a coarser grid, from the centre line at the capped timing; the plan
         // then from the coarse solution at that duration, resampled.
-        let mut nlp = scaled_nlp(config, mission, coarse)?;
+        let mut nlp = mission_nlp(config, mission, coarse)?;
         let mut solver =
             Solver::new(&nlp, settings).map_err(|e| PlanError::Setup(e.to_string()))?;
         let start = start(coarse);

@@ -6,7 +6,7 @@ use mpc::inspection::Plan;
 use ocp::{Solver, Start};
 use uuv::power::PowerModel;
 
-use crate::{scaled_nlp, solve, Mission, PlanConfig, PlanError, Solved};
+use crate::{mission_nlp, solve, Mission, PlanConfig, PlanError, Solved};
 
 /// A finer solve beside the plan.
 #[derive(Clone, Debug)]
@@ -36,7 +36,7 @@ pub fn refine(
     let stages = coarse * factor;
     let duration = plan.duration();
     let h = duration / stages as f64;
-    let mut nlp = scaled_nlp(config, mission, stages)?;
+    let mut nlp = mission_nlp(config, mission, stages)?;
     let mut solver =
         Solver::new(&nlp, config.settings()).map_err(|e| PlanError::Setup(e.to_string()))?;
     solve::set_primal(&mut solver, stages, |k| {

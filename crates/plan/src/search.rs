@@ -7,8 +7,8 @@
 use ocp::{Iterate, Solver, Start};
 use uuv::power::PowerModel;
 
-use crate::nlp::PlanNlp;
 use crate::solve::{solve, Solved};
+use mpc::inspection::PathNlp;
 
 /// One E(T) of the search.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -23,7 +23,7 @@ pub struct Sample {
 
 /// The solved durations, to warm-start from and to report.
 pub struct Search<'a> {
-    nlp: &'a mut PlanNlp,
+    nlp: &'a mut PathNlp,
     solver: &'a mut Solver,
     power: PowerModel,
     solved: Vec<(f64, Iterate, Solved)>,
@@ -31,7 +31,7 @@ pub struct Search<'a> {
 
 impl<'a> Search<'a> {
     /// A search on `nlp` with `solver`, whose point is the starting point of the first solve.
-    pub fn new(nlp: &'a mut PlanNlp, solver: &'a mut Solver, power: PowerModel) -> Self {
+    pub fn new(nlp: &'a mut PathNlp, solver: &'a mut Solver, power: PowerModel) -> Self {
         Search {
             nlp,
             solver,

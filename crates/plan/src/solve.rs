@@ -7,7 +7,7 @@ use ocp::{check_kkt, Iterate, KktReport, SolveInfo, Solver, Start};
 use uuv::power::{total_power, PowerModel, JOULES_PER_WH};
 use uuv::{NU, NX};
 
-use crate::nlp::{PlanNlp, SIGMA, THRUST};
+use mpc::inspection::path_nlp::{PathNlp, SIGMA, THRUST};
 
 /// A solve at one duration.
 #[derive(Clone, Debug)]
@@ -44,7 +44,7 @@ pub fn set_primal(solver: &mut Solver, stages: usize, guess: impl Fn(usize) -> V
 
 /// Solve `nlp` (its stage length set to T/N) from the solver's current point.
 pub fn solve(
-    nlp: &mut PlanNlp,
+    nlp: &mut PathNlp,
     solver: &mut Solver,
     duration: f64,
     start: Start,
@@ -74,7 +74,7 @@ pub fn solve(
 }
 
 /// The solver's point as a plan.
-pub fn extract(nlp: &PlanNlp, solver: &Solver, power: &PowerModel) -> Plan {
+pub fn extract(nlp: &PathNlp, solver: &Solver, power: &PowerModel) -> Plan {
     let stages = nlp.stages();
     let h = nlp.stage_length();
     let mut plan = Plan {

@@ -57,6 +57,12 @@ fn points(
 }
 
 fn check(current: [f64; 3]) {
+    check_nlp(current, false);
+}
+
+/// As [`check`], the horizon open-ended with the corridor from stage 3 and a progress
+/// schedule to follow (the path follower's problem).
+fn check_nlp(current: [f64; 3], follower: bool) {
     // In joules: the energy's gradient then sets each block's scale, against which the
     // differences' truncation error (the path's curvature makes the regularisation strongly
     // cubic in σ) is small.
@@ -78,6 +84,17 @@ fn check(current: [f64; 3]) {
         stages,
     )
     .unwrap();
+    let nlp = if follower {
+        let mut nlp = nlp.open(3);
+        let sigma = (0..=stages).map(|k| 10.0 + 0.05 * k as f64).collect();
+        nlp.set_guidance(Some(mpc::inspection::Guidance {
+            sigma,
+            weight: 2000.0,
+        }));
+        nlp
+    } else {
+        nlp
+    };
     let (xs, us) = points(&nlp, &m, stages, 0.0);
     let on_line = check_derivatives(&nlp, &xs, &us, STEP).unwrap();
     println!("on the centre line: {on_line:?}");
@@ -98,4 +115,9 @@ fn derivatives_match_finite_differences_without_current() {
 #[test]
 fn derivatives_match_finite_differences_in_a_current() {
     check([0.3, 0.4, 0.0]);
+}
+
+#[test]
+fn the_followers_open_horizon_and_guidance_match_finite_differences() {
+    check_nlp([0.0; 3], true);
 }

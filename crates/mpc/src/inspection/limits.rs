@@ -63,7 +63,10 @@ impl InspectionLimits {
         {
             return Err((
                 field("max_roll_pitch_deg"),
-                format!("must be in (0, 90) degrees, got {}", self.max_roll_pitch_deg),
+                format!(
+                    "must be in (0, 90) degrees, got {}",
+                    self.max_roll_pitch_deg
+                ),
             ));
         }
         if let Some(t) = self.time_budget_s {

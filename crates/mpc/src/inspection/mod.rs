@@ -1,13 +1,18 @@
 //! What a net-pen inspection asks of a vehicle, shared by the whole-mission planner (crate
 //! `plan`) and the energy-optimal path follower: the limits, the thrusters' electrical power
-//! as a smooth cost, the corridor constraints with their derivatives, and a plan as data.
+//! as a smooth cost, the corridor constraints with their derivatives, the NLP of a vehicle
+//! along the path (the whole mission, or a receding horizon), and a plan as data.
 
 pub mod corridor;
+pub mod cost;
 pub mod energy;
 pub mod limits;
+pub mod path_nlp;
 pub mod plan;
 
 pub use corridor::{CorridorPoint, StageIndex};
+pub use cost::PathCost;
 pub use energy::ThrusterPower;
 pub use limits::InspectionLimits;
+pub use path_nlp::{Ending, Guidance, PathNlp, Regularisation};
 pub use plan::{Plan, PlanError};

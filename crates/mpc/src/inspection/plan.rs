@@ -92,7 +92,11 @@ impl Plan {
     /// ζ at time t, linear between stages.
     pub fn state_at_time(&self, t: f64) -> [f64; NX] {
         let (i, w) = locate(&self.t, t);
-        mix(&self.states[i], &self.states[(i + 1).min(self.states.len() - 1)], w)
+        mix(
+            &self.states[i],
+            &self.states[(i + 1).min(self.states.len() - 1)],
+            w,
+        )
     }
 
     /// The thrust held at time t (zero-order hold; the last one after the end).
@@ -141,7 +145,11 @@ impl Plan {
         };
         let text = std::fs::read_to_string(path).map_err(|e| err(format!("cannot read: {e}")))?;
         let mut lines = text.lines();
-        let header: Vec<&str> = lines.next().ok_or(err("empty file".into()))?.split(',').collect();
+        let header: Vec<&str> = lines
+            .next()
+            .ok_or(err("empty file".into()))?
+            .split(',')
+            .collect();
         let expected = 2 + NX + NU + 1;
         if header.len() != expected || header[0] != "t" || header[1] != "s" {
             return Err(err(format!(
@@ -160,15 +168,22 @@ impl Plan {
             let line_no = i + 2;
             let fields: Vec<&str> = line.split(',').collect();
             if fields.len() != expected {
-                return Err(err(format!("line {line_no}: {} fields, expected {expected}", fields.len())));
+                return Err(err(format!(
+                    "line {line_no}: {} fields, expected {expected}",
+                    fields.len()
+                )));
             }
             let value = |j: usize| -> Result<f64, PlanError> {
                 let s = fields[j];
                 if s.is_empty() {
                     return Ok(f64::NAN);
                 }
-                s.parse()
-                    .map_err(|_| err(format!("line {line_no}: `{}` is not a number: '{s}'", header[j])))
+                s.parse().map_err(|_| {
+                    err(format!(
+                        "line {line_no}: `{}` is not a number: '{s}'",
+                        header[j]
+                    ))
+                })
             };
             let t = value(0)?;
             let sigma = value(1)?;

@@ -37,12 +37,7 @@ pub(crate) fn seed(x: &[f64; 12]) -> [D15; 12] {
 /// h(z, u) in duals: unforced part by duals (in the world-frame current `current`), thrust
 /// part (value and slope) added exactly.
 #[inline(always)]
-pub(crate) fn stage(
-    model: &Model,
-    z: &[D15; 12],
-    acc: &[f64; 6],
-    current: &[f64; 3],
-) -> [D15; 12] {
+pub(crate) fn stage(model: &Model, z: &[D15; 12], acc: &[f64; 6], current: &[f64; 3]) -> [D15; 12] {
     let mut d = model.unforced_derivative(z, current, 1.0);
     let slope = model.thrust_acceleration_matrix();
     for r in 0..6 {

@@ -1,4 +1,7 @@
-//! The whole mission as one multi-stage OCP on N stages of h = T/N seconds:
+//! A vehicle along an inspection path as a multi-stage OCP on N stages of h seconds — the
+//! whole mission for the planner (crate `plan`, [`Ending::AtRest`] at the path's end), or a
+//! receding horizon for the energy-optimal path follower ([`Ending::Open`], its progress
+//! guided by the plan's schedule):
 //!
 //! ```text
 //! min  Σ_k h [Σ_j P̃(f_j,k) + w_lag lag_k²]                   (Eq. 34 per thruster, smoothed)
@@ -8,13 +11,13 @@
 //!      |f_j| ≤ f_max,  σ_N ≈ L,  ν_N ≈ 0,  (ζ_0, σ_0) = (start at rest, 0)
 //! ```
 //!
-//! The end (σ_N = L at rest) is a box of [`END_TOLERANCE`] on the last stage's bounds, not
+//! The planner's end (σ_N = L at rest) is a box of [`END_TOLERANCE`] on the last stage's bounds, not
 //! seven equality rows: the solver's exact equality rows weigh the Hessian by ρ GᵀG, which on
 //! a long horizon near the optimum spoils the Riccati's pivots.
 //!
 //! Stage k < N holds z = (ζ, σ, f, v) (13 states, 7 inputs), the last one (ζ, σ).
 
-use mpc::inspection::{corridor, CorridorPoint, InspectionLimits, StageIndex, ThrusterPower};
+use super::{corridor, CorridorPoint, InspectionLimits, StageIndex, ThrusterPower};
 use ocp::{EvalError, OcpProblem, StageDims};
 use trajectory::PathGeometry;
 use uuv::{Model, NU, NX};
@@ -110,9 +113,27 @@ impl Regularisation {
     }
 }
 
-/// The mission's NLP at one duration.
+/// How the horizon ends.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Ending {
+    /// At the path's end, at rest (the whole mission).
+    AtRest,
+    /// Anywhere (a receding horizon); σ may run past the path's end.
+    Open,
+}
+
+/// A schedule of progress to keep up with: stage k costs `weight` (W/m²) × (σ_k − σ*_k)².
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Guidance {
+    /// σ*_k for k = 0..=N (m).
+    pub sigma: Vec<f64>,
+    /// The weight (W/m²).
+    pub weight: f64,
+}
+
+/// The NLP of a vehicle along the path.
 #[derive(Clone, Debug)]
-pub struct PlanNlp {
+pub struct PathNlp {
     model: Model,
     geometry: PathGeometry,
     limits: InspectionLimits,
@@ -127,9 +148,17 @@ pub struct PlanNlp {
     max_progress_rate: f64,
     /// The objective's scale (1: joules).
     objective_scale: f64,
+    /// How the horizon ends.
+    ending: Ending,
+    /// σ at stage 0.
+    start_sigma: f64,
+    /// The first stage with the corridor's rows (≥ 1).
+    first_corridor: usize,
+    /// The progress schedule, if any.
+    guidance: Option<Guidance>,
 }
 
-impl PlanNlp {
+impl PathNlp {
     /// The NLP of a mission of `stages` stages of `h` seconds along `geometry`, from `start`
     /// (at rest on the path's start), in the world-frame `current`.
     #[allow(clippy::too_many_arguments)]
@@ -144,9 +173,9 @@ impl PlanNlp {
         weights: Regularisation,
         start: [f64; NX],
         current: [f64; 3],
-    ) -> PlanNlp {
+    ) -> PathNlp {
         let max_progress_rate = 2.0 * limits.max_ground_speed_mps + 0.5;
-        PlanNlp {
+        PathNlp {
             model,
             geometry,
             limits,
@@ -159,7 +188,36 @@ impl PlanNlp {
             current,
             max_progress_rate,
             objective_scale: 1.0,
+            ending: Ending::AtRest,
+            start_sigma: 0.0,
+            first_corridor: 1,
+            guidance: None,
         }
+    }
+
+    /// End the horizon anywhere, with the corridor's rows from stage `first_corridor` on (a
+    /// vehicle pushed off the corridor gets that many stages to return), for a receding
+    /// horizon.
+    pub fn open(mut self, first_corridor: usize) -> PathNlp {
+        self.ending = Ending::Open;
+        self.first_corridor = first_corridor.clamp(1, self.stages);
+        self
+    }
+
+    /// The stage-0 state (ζ, σ) of the next solve.
+    pub fn set_start(&mut self, zeta: &[f64; NX], sigma: f64) {
+        self.start = *zeta;
+        self.start_sigma = sigma;
+    }
+
+    /// The progress schedule (its `sigma` of length N + 1), or none.
+    pub fn set_guidance(&mut self, guidance: Option<Guidance>) {
+        self.guidance = guidance;
+    }
+
+    /// The progress schedule's σ*, to be updated in place.
+    pub fn guidance_mut(&mut self) -> Option<&mut Guidance> {
+        self.guidance.as_mut()
     }
 
     /// The stage length h (s).
@@ -243,15 +301,44 @@ impl PlanNlp {
     fn terminal(&self, k: usize) -> bool {
         k == self.stages
     }
+
+    /// σ_{k+1} = σ_k + h v_k into `next`, and the check that the whole next state is finite.
+    fn progress(&self, k: usize, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<(), EvalError> {
+        next[SIGMA] = x[SIGMA] + self.h * u[NU];
+        if next[..STATES].iter().any(|v| !v.is_finite()) {
+            return Err(EvalError {
+                function: "dynamics",
+                stage: k,
+                message: "non-finite state".into(),
+            });
+        }
+        Ok(())
+    }
+
+    fn has_corridor(&self, k: usize) -> bool {
+        k >= self.first_corridor
+    }
+
+    /// The guidance's weight and σ*_k at stage k ≥ 1, if any.
+    fn guidance_at(&self, k: usize) -> Option<(f64, f64)> {
+        let g = self.guidance.as_ref()?;
+        (k > 0)
+            .then(|| g.sigma.get(k).map(|s| (g.weight, *s)))
+            .flatten()
+    }
 }
 
-impl OcpProblem for PlanNlp {
+impl OcpProblem for PathNlp {
     fn horizon(&self) -> usize {
         self.stages
     }
 
     fn dims(&self, k: usize) -> StageDims {
-        let ng = if k == 0 { 0 } else { corridor::ROWS };
+        let ng = if self.has_corridor(k) {
+            corridor::ROWS
+        } else {
+            0
+        };
         StageDims {
             nx: STATES,
             nu: if self.terminal(k) { 0 } else { INPUTS },
@@ -261,7 +348,7 @@ impl OcpProblem for PlanNlp {
 
     fn initial_state(&self, x0: &mut [f64]) {
         x0[..NX].copy_from_slice(&self.start);
-        x0[SIGMA] = 0.0;
+        x0[SIGMA] = self.start_sigma;
     }
 
     fn bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
@@ -275,13 +362,17 @@ impl OcpProblem for PlanNlp {
         let length = self.geometry.length();
         lower[SIGMA] = -1.0;
         upper[SIGMA] = length + 1.0;
-        if self.terminal(k) {
+        if self.ending == Ending::Open {
+            upper[SIGMA] = f64::INFINITY;
+        }
+        if self.terminal(k) && self.ending == Ending::AtRest {
             lower[SIGMA] = length - END_TOLERANCE;
             for i in 6..NX {
                 lower[i] = -END_TOLERANCE;
                 upper[i] = END_TOLERANCE;
             }
-        } else {
+        }
+        if !self.terminal(k) {
             for j in 0..NU {
                 lower[THRUST + j] = -self.limits.thrust_bound_n;
                 upper[THRUST + j] = self.limits.thrust_bound_n;
@@ -344,15 +435,7 @@ impl OcpProblem for PlanNlp {
                 self.write_jacobian(&ij, next, jac);
             }
         }
-        next[SIGMA] = x[SIGMA] + self.h * u[NU];
-        if next[..STATES].iter().any(|v| !v.is_finite()) {
-            return Err(EvalError {
-                function: "dynamics",
-                stage: k,
-                message: "non-finite state".into(),
-            });
-        }
-        Ok(())
+        self.progress(k, x, u, next)
     }
 
     fn dynamics_with_hessian(
@@ -375,14 +458,7 @@ impl OcpProblem for PlanNlp {
             uuv::interval_jacobian_hessian(&self.model, &zeta, &f, self.h, self.substeps, &lambda);
         self.write_jacobian(&ij, next, jac);
         add_interval_hessian(&h, hess);
-        next[SIGMA] = x[SIGMA] + self.h * u[NU];
-        if next[..STATES].iter().any(|v| !v.is_finite()) {
-            return Err(EvalError {
-                function: "dynamics",
-                stage: k,
-                message: "non-finite state".into(),
-            });
-        }
+        self.progress(k, x, u, next)?;
         Ok(true)
     }
 
@@ -437,6 +513,13 @@ impl OcpProblem for PlanNlp {
                 }
             }
         }
+        if let Some((w, target)) = self.guidance_at(k) {
+            let e = z[SIGMA] - target;
+            value += self.w() * w * e * e;
+            if let Some(g) = grad.as_deref_mut() {
+                g[SIGMA] += self.w() * 2.0 * w * e;
+            }
+        }
         if !self.terminal(k) {
             for j in 0..NU {
                 let (p, dp, _) = self.power.eval(z[THRUST + j]);
@@ -476,6 +559,9 @@ impl OcpProblem for PlanNlp {
                 }
             }
         }
+        if let Some((w, _)) = self.guidance_at(k) {
+            hess[at(SIGMA, SIGMA)] += self.w() * 2.0 * w;
+        }
         if !self.terminal(k) {
             for j in 0..NU {
                 let (_, _, d2) = self.power.eval(z[THRUST + j]);
@@ -493,7 +579,7 @@ impl OcpProblem for PlanNlp {
         g: &mut [f64],
         jac: Option<&mut [f64]>,
     ) -> Result<(), EvalError> {
-        if k == 0 {
+        if !self.has_corridor(k) {
             return Ok(());
         }
         let z = Self::stage_vector(x, u);
@@ -516,7 +602,7 @@ impl OcpProblem for PlanNlp {
         m: &[f64],
         hess: &mut [f64],
     ) -> Result<(), EvalError> {
-        if k == 0 {
+        if !self.has_corridor(k) {
             return Ok(());
         }
         let z = Self::stage_vector(x, u);
