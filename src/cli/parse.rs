@@ -83,15 +83,18 @@ pub enum SimController {
     Idle,
     /// An MPC variant.
     Mpc(Variant),
+    /// EO-PF, the energy-optimal path follower.
+    EoPf,
 }
 
-const SIM_CONTROLLERS: [SimController; N + 1] = {
-    let mut all = [SimController::Idle; N + 1];
+const SIM_CONTROLLERS: [SimController; N + 2] = {
+    let mut all = [SimController::Idle; N + 2];
     let mut i = 0;
     while i < N {
         all[i + 1] = SimController::Mpc(Variant::ALL[i]);
         i += 1;
     }
+    all[N + 1] = SimController::EoPf;
     all
 };
 
@@ -105,6 +108,9 @@ impl clap::ValueEnum for SimController {
             SimController::Idle => PossibleValue::new("idle")
                 .help("All thrusters off: the vehicle floats up and drifts with the current"),
             SimController::Mpc(v) => variant_value(*v),
+            SimController::EoPf => PossibleValue::new("eo-pf").help(
+                "The energy-optimal path follower (configs/controllers/eo-pf.toml), guided by --plan",
+            ),
         })
     }
 }

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use sim::closed_loop::{Delay, Metrics};
-use sim::experiment::{run_one, ControllerSpec, RunSpec};
+use sim::experiment::{run_one, ControllerSpec, FollowerSpec, RunSpec};
 use sim::scenario::{ReferenceSpec, Scenario};
 
 use super::load::{controller_config, scenario_file, vehicle_params};
@@ -69,6 +69,9 @@ pub struct Args {
     /// Override one configuration field, e.g. `--set solver.tol=1e-6` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// A plan (`eompc plan --out DIR` writes DIR/plan.csv) to guide `--controller eo-pf`.
+    #[arg(long, value_name = "FILE")]
+    pub plan: Option<PathBuf>,
     /// Trajectory preset to follow [default blue-endeavour].
     #[arg(long, value_name = "NAME", conflicts_with = "waypoints")]
     pub trajectory: Option<String>,
@@ -130,11 +133,34 @@ fn scenario(args: &Args) -> Result<Scenario, CliError> {
     Ok(s)
 }
 
+/// EO-PF's configuration (embedded or `--config`, with `--set`) and `--plan`.
+fn follower(args: &Args) -> Result<FollowerSpec, CliError> {
+    let (text, source) = match &args.config {
+        Some(p) => (
+            std::fs::read_to_string(p)
+                .map_err(|e| CliError::context(format!("cannot read {}", p.display()), e))?,
+            p.display().to_string(),
+        ),
+        None => (
+            mpc::path_follower::EO_PF_TOML.to_string(),
+            "configs/controllers/eo-pf.toml".into(),
+        ),
+    };
+    let config = mpc::PathFollowerConfig::with_overrides(&text, &source, &args.set)
+        .map_err(|e| CliError(e.to_string()))?;
+    let plan = match &args.plan {
+        Some(p) => Some(mpc::inspection::Plan::read_csv(p).map_err(|e| CliError(e.to_string()))?),
+        None => None,
+    };
+    Ok(FollowerSpec { config, plan })
+}
+
 /// Run `eompc simulate`.
 pub fn run(args: Args) -> Result<(), CliError> {
     let params = vehicle_params(args.vehicle.as_deref())?;
     let controller = match args.controller {
         SimController::Idle => ControllerSpec::Idle,
+        SimController::EoPf => ControllerSpec::PathFollower(Box::new(follower(&args)?)),
         SimController::Mpc(variant) => ControllerSpec::Mpc(Box::new(controller_config(
             variant,
             args.config.as_deref(),
@@ -192,6 +218,17 @@ pub fn summary(m: &Metrics) -> String {
         s[1],
         s[2],
     );
+    if let Some(p) = &m.path {
+        line.push_str(&format!(
+            "; along the path: {}, cross-track MAE {:.3} m (max {:.3}), speed max {:.3} m/s, heading error max {:.1}°, {:.4} Wh/m",
+            if p.completed { format!("covered in {:.1} s", p.completion_time_s) } else { "not covered".into() },
+            p.cross_track_mae_m,
+            p.cross_track_max_m,
+            p.ground_speed_max_mps,
+            p.heading_error_max_deg,
+            p.energy_per_metre_wh
+        ));
+    }
     if m.solve_time_median_us.is_finite() {
         line.push_str(&format!(
             ", solve median {:.0} µs p99 {:.0} µs, failures {}",

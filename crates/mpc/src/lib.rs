@@ -15,6 +15,7 @@ mod interval_cache;
 pub mod mpc_solver;
 pub mod nlp;
 pub mod overrides;
+pub mod path_follower;
 pub mod reference;
 pub mod variant;
 
@@ -26,6 +27,7 @@ pub use controller::{Command, CommandSource, Controller, Diagnostics, FailureAct
 pub use formulation::{Formulation, FormulationError, RateReference, Terminal};
 pub use mpc_solver::{MpcError, MpcSolver, WarmStart};
 pub use nlp::MpcNlp;
+pub use path_follower::{PathFollower, PathFollowerConfig};
 pub use reference::{Hold, ReferenceSource, Target};
 /// The vehicle's dimensions, re-exported for the controllers' users.
 pub use uuv::{NU, NX};

@@ -1,5 +1,6 @@
 //! The metrics of §7 as a function of a run's log: mean absolute errors (Eq. 36), thruster
-//! energy (Eq. 35), peak power, power-bound activity, attitude, solve times and failures.
+//! energy (Eq. 35), peak power, power-bound activity, attitude, solve times and failures,
+//! and the inspection's metrics along the path ([`PathMetrics`]).
 //! The runner computes nothing else, so a saved log gives back exactly these numbers.
 
 use mpc::StepStatus;
@@ -7,6 +8,7 @@ use serde::Serialize;
 use uuv::power::{total_power, JOULES_PER_WH};
 
 use super::log::Log;
+use super::PathMetrics;
 
 /// The metrics of one run (`metrics.json`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -71,6 +73,9 @@ pub struct Metrics {
     pub max_abs_pitch_deg: f64,
     /// Highest z reached (m, z up: −1 is 1 m deep).
     pub highest_z_m: f64,
+    /// The inspection's metrics along the scenario's path (none for a held pose).
+    #[serde(flatten)]
+    pub path: Option<PathMetrics>,
 }
 
 /// Mean absolute error (Eq. 36) of a series of error norms.
@@ -189,6 +194,7 @@ impl Metrics {
                 .fold(0.0, f64::max)
                 .to_degrees(),
             highest_z_m: states().map(|s| s[2]).fold(f64::NEG_INFINITY, f64::max),
+            path: PathMetrics::of_scenario_path(log),
         }
     }
 }

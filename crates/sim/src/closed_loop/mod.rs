@@ -5,6 +5,7 @@
 mod log;
 mod log_csv;
 mod metrics;
+mod path_metrics;
 mod policy;
 mod runner;
 
@@ -12,5 +13,6 @@ pub use log::{angle_difference, error_norms, EndState, Log, LogRow};
 pub(crate) use log_csv::write_atomically;
 pub use log_csv::{columns, failure_action_name, status_name, LogError, LOG_FILE, RUN_FILE};
 pub use metrics::{mean_absolute_error, quantile, Metrics};
+pub use path_metrics::PathMetrics;
 pub use policy::{Decision, Delay, Policy};
 pub use runner::{run, RunError, World};

@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use mpc::{Controller, Diagnostics, ReferenceSource};
+use mpc::{Controller, Diagnostics, PathFollower, ReferenceSource};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// Who computes the thrust.
@@ -11,6 +11,8 @@ pub enum Policy {
     Idle,
     /// An MPC controller: it samples the reference itself.
     Mpc(Box<Controller>),
+    /// EO-PF: it follows its path by its own progress (the timed reference is not used).
+    PathFollower(Box<PathFollower>),
 }
 
 /// One control instant's decision.
@@ -27,6 +29,7 @@ impl Policy {
         match self {
             Policy::Idle => "idle".into(),
             Policy::Mpc(c) => c.config().variant.slug().into(),
+            Policy::PathFollower(_) => crate::experiment::EO_PF.into(),
         }
     }
 
@@ -35,6 +38,7 @@ impl Policy {
         match self {
             Policy::Idle => 1.0 / idle_rate_hz,
             Policy::Mpc(c) => c.interval(),
+            Policy::PathFollower(c) => c.interval(),
         }
     }
 
@@ -50,6 +54,13 @@ impl Policy {
                 command: [0.0; 6],
                 diagnostics: None,
             },
+            Policy::PathFollower(c) => {
+                let cmd = c.step(measured, t);
+                Decision {
+                    command: cmd.thrust,
+                    diagnostics: Some(cmd.diagnostics),
+                }
+            }
             Policy::Mpc(c) => {
                 let cmd = c.step(measured, t, reference);
                 Decision {

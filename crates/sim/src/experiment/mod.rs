@@ -11,7 +11,11 @@ pub use pool::{run_all, run_each, run_one};
 
 use std::fmt;
 
-use mpc::{ControllerConfig, Variant};
+use mpc::inspection::Plan;
+use mpc::{ControllerConfig, PathFollowerConfig, Variant};
+
+/// The path follower's name in logs and reports.
+pub const EO_PF: &str = "eo-pf";
 
 use crate::closed_loop::{Log, Metrics, RunError};
 use crate::scenario::Scenario;
@@ -23,20 +27,34 @@ pub enum ControllerSpec {
     Idle,
     /// An MPC controller with this configuration.
     Mpc(Box<ControllerConfig>),
+    /// EO-PF, the energy-optimal path follower, along the scenario's path.
+    PathFollower(Box<FollowerSpec>),
+}
+
+/// EO-PF's configuration and the plan that guides it (none: its own schedule at the cap).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FollowerSpec {
+    /// The configuration.
+    pub config: PathFollowerConfig,
+    /// The plan.
+    pub plan: Option<Plan>,
 }
 
 impl ControllerSpec {
     /// The variant, if an MPC.
     pub fn variant(&self) -> Option<Variant> {
         match self {
-            ControllerSpec::Idle => None,
+            ControllerSpec::Idle | ControllerSpec::PathFollower(_) => None,
             ControllerSpec::Mpc(c) => Some(c.variant),
         }
     }
 
-    /// The name in logs: `idle` or the variant's slug.
+    /// The name in logs: `idle`, the variant's slug, or `eo-pf`.
     pub fn name(&self) -> &'static str {
-        self.variant().map_or("idle", |v| v.slug())
+        match self {
+            ControllerSpec::PathFollower(_) => EO_PF,
+            _ => self.variant().map_or("idle", |v| v.slug()),
+        }
     }
 }
 
@@ -58,6 +76,7 @@ impl RunSpec {
         let dt = match &self.controller {
             ControllerSpec::Idle => 1.0 / self.scenario.idle_rate_hz,
             ControllerSpec::Mpc(c) => c.interval(),
+            ControllerSpec::PathFollower(f) => f.config.horizon.stage_s,
         };
         Some((world.duration() / dt).round().max(1.0) as usize)
     }
@@ -85,7 +104,7 @@ impl RunResult {
     /// The controller's configuration (none for an idle run).
     pub fn controller_config(&self) -> Option<&ControllerConfig> {
         match &self.spec.controller {
-            ControllerSpec::Idle => None,
+            ControllerSpec::Idle | ControllerSpec::PathFollower(_) => None,
             ControllerSpec::Mpc(c) => Some(c),
         }
     }

@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use mpc::Controller;
+use mpc::{Controller, PathFollower};
 use uuv::VehicleParams;
 
 use super::{ControllerSpec, ExperimentError, RunResult, RunSpec};
@@ -21,8 +21,26 @@ pub fn run_one(
 ) -> Result<RunResult, ExperimentError> {
     let started = Instant::now();
     let run = || spec.name.clone();
+    let world =
+        World::new(&spec.scenario).map_err(|error| ExperimentError::Run { run: run(), error })?;
     let mut policy = match &spec.controller {
         ControllerSpec::Idle => Policy::Idle,
+        ControllerSpec::PathFollower(f) => {
+            let failed = |message: String| ExperimentError::Controller {
+                run: run(),
+                message,
+            };
+            let traj = world
+                .reference
+                .trajectory()
+                .ok_or_else(|| failed("the path follower needs a path, not a held pose".into()))?;
+            let geometry = trajectory::PathGeometry::from_trajectory(traj)
+                .map_err(|e| failed(format!("path: {e}")))?;
+            Policy::PathFollower(Box::new(
+                PathFollower::new(f.config.clone(), params, geometry, f.plan.clone())
+                    .map_err(|e| failed(e.to_string()))?,
+            ))
+        }
         ControllerSpec::Mpc(config) => Policy::Mpc(Box::new(
             Controller::new((**config).clone(), params).map_err(|e| {
                 ExperimentError::Controller {
@@ -32,8 +50,6 @@ pub fn run_one(
             })?,
         )),
     };
-    let world =
-        World::new(&spec.scenario).map_err(|error| ExperimentError::Run { run: run(), error })?;
     let log = closed_loop::run(&mut policy, &world, params, on_step)
         .map_err(|error| ExperimentError::Run { run: run(), error })?;
     Ok(RunResult {

@@ -1,0 +1,142 @@
+//! EO-PF's configuration (`configs/controllers/eo-pf.toml`, embedded; overridable field by
+//! field), validated with errors that name the field.
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::ConfigError;
+use crate::inspection::{InspectionLimits, PathCost};
+use crate::overrides::{apply_override, parse_toml};
+
+/// The embedded default.
+pub const EO_PF_TOML: &str = include_str!("../../../../configs/controllers/eo-pf.toml");
+
+/// EO-PF's configuration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathFollowerConfig {
+    /// What the inspection allows.
+    pub inspection: InspectionLimits,
+    /// The receding horizon.
+    pub horizon: HorizonConfig,
+    /// The energy and regularisation.
+    pub cost: PathCost,
+    /// The pull to the schedule.
+    pub guidance: GuidanceConfig,
+    /// The solver.
+    pub solver: FollowerSolver,
+}
+
+/// The receding horizon.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HorizonConfig {
+    /// Stages N.
+    pub stages: usize,
+    /// Stage length and control period (s).
+    pub stage_s: f64,
+    /// RK4 substeps per stage.
+    pub substeps: usize,
+    /// The first stage with the corridor's rows.
+    pub first_corridor_stage: usize,
+}
+
+/// The pull to the schedule.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GuidanceConfig {
+    /// W per m² of (σ_k − σ*_k).
+    pub weight_w_per_m2: f64,
+}
+
+/// The solver's options.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FollowerSolver {
+    /// Convergence tolerance.
+    pub tol: f64,
+    /// Iteration limit per step.
+    pub max_iter: usize,
+}
+
+impl PathFollowerConfig {
+    /// Parse `text` (from `source`), apply `key=value` overrides, validate.
+    pub fn with_overrides(
+        text: &str,
+        source: &str,
+        overrides: &[String],
+    ) -> Result<Self, ConfigError> {
+        let error = |field: Option<String>, message: String| ConfigError {
+            source: source.into(),
+            field,
+            message,
+        };
+        let mut value = parse_toml(text, source)?;
+        for o in overrides {
+            apply_override(&mut value, o).map_err(|(field, message)| ConfigError {
+                source: format!("override `{o}`"),
+                field,
+                message,
+            })?;
+        }
+        let cfg: PathFollowerConfig = value
+            .try_into()
+            .map_err(|e: toml::de::Error| error(None, e.message().to_string()))?;
+        cfg.validate().map_err(|(f, m)| error(Some(f), m))?;
+        Ok(cfg)
+    }
+
+    /// Check every value; the error names the field.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        self.inspection.validate()?;
+        self.cost.validate()?;
+        let bad = |f: &str, m: String| Err((f.to_string(), m));
+        let h = &self.horizon;
+        if !(2..=1000).contains(&h.stages) {
+            return bad(
+                "horizon.stages",
+                format!("must be 2 to 1000, got {}", h.stages),
+            );
+        }
+        if !(h.stage_s.is_finite() && h.stage_s >= 0.001 && h.stage_s <= 5.0) {
+            return bad(
+                "horizon.stage_s",
+                format!("must be in [0.001, 5] s, got {}", h.stage_s),
+            );
+        }
+        if !(1..=32).contains(&h.substeps) {
+            return bad(
+                "horizon.substeps",
+                format!("must be 1 to 32, got {}", h.substeps),
+            );
+        }
+        if !(1..=h.stages).contains(&h.first_corridor_stage) {
+            return bad(
+                "horizon.first_corridor_stage",
+                format!(
+                    "must be 1 to horizon.stages ({}), got {}",
+                    h.stages, h.first_corridor_stage
+                ),
+            );
+        }
+        let w = self.guidance.weight_w_per_m2;
+        if !(w.is_finite() && w > 0.0) {
+            return bad(
+                "guidance.weight_w_per_m2",
+                format!("must be positive, got {w}"),
+            );
+        }
+        if !(self.solver.tol.is_finite() && self.solver.tol > 0.0) {
+            return bad(
+                "solver.tol",
+                format!("must be positive, got {}", self.solver.tol),
+            );
+        }
+        if !(1..=10_000).contains(&self.solver.max_iter) {
+            return bad(
+                "solver.max_iter",
+                format!("must be 1 to 10000, got {}", self.solver.max_iter),
+            );
+        }
+        Ok(())
+    }
+}

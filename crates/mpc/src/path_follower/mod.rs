@@ -1,0 +1,331 @@
+//! EO-PF, the energy-optimal path follower: at each control instant, a receding horizon of
+//! the plan's own problem ([`PathNlp`] with an open end) from the measured state and the
+//! vehicle's progress σ (its projection on the path, searched near the last one and never
+//! moving back), its progress drawn to a schedule — the plan's σ_plan(t + k h) when a plan is
+//! given, else the path at the speed cap from the start. Energy, corridor, speed, heading and attitude
+//! limits are the plan's, so what the closed loop spends can be set against the plan's bound.
+//!
+//! Failure handling says what it does: a failed solve sends the previous solution's next
+//! thrust (shifted by the steps since it was made) while it lasts, then zero, and starts the
+//! next solve cold; a non-finite measurement is never solved on. Every command is finite and
+//! within ±`inspection.thrust_bound_n`.
+
+pub mod config;
+
+pub use config::{PathFollowerConfig, EO_PF_TOML};
+
+use std::time::Instant;
+
+use ocp::{Solver, Start, Status};
+use trajectory::PathGeometry;
+use uuv::power::PowerModel;
+use uuv::{Model, VehicleParams, NU, NX};
+
+use crate::controller::{Command, CommandSource, Diagnostics, StepStatus};
+use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
+use crate::inspection::{Guidance, PathNlp, Plan};
+use crate::mpc_solver::MpcError;
+
+/// The iteration limit of a cold solve (the first, or after a failure outlasting the horizon).
+const COLD_ITERATIONS: usize = 300;
+
+/// How far around the last progress the projection looks (m).
+const PROJECTION_WINDOW_M: f64 = 2.0;
+
+/// The path follower.
+#[derive(Clone, Debug)]
+pub struct PathFollower {
+    config: PathFollowerConfig,
+    geometry: PathGeometry,
+    plan: Option<Plan>,
+    nlp: PathNlp,
+    solver: Solver,
+    model: Model,
+    hover: [f64; NU],
+    sigma: f64,
+    has_solution: bool,
+    /// The last successful solution's thrusts, and the steps since it was made.
+    previous: Vec<[f64; NU]>,
+    since_previous: usize,
+    consecutive_failures: usize,
+    /// The last successful solve's point, to warm-start from after a failure (shifted by the
+    /// steps since); its buffers are reused, so keeping it allocates nothing after the first.
+    last_good: Option<ocp::Iterate>,
+}
+
+impl PathFollower {
+    /// A follower of `geometry` for the vehicle `params` (its controllers' model), guided by
+    /// `plan` if given.
+    pub fn new(
+        config: PathFollowerConfig,
+        params: &VehicleParams,
+        geometry: PathGeometry,
+        plan: Option<Plan>,
+    ) -> Result<PathFollower, MpcError> {
+        config.validate().map_err(|(f, m)| MpcError::Config(f, m))?;
+        if let Some(p) = &plan {
+            if p.t.len() < 2 {
+                return Err(MpcError::Config(
+                    "plan".into(),
+                    "a plan needs at least two stages".into(),
+                ));
+            }
+        }
+        let model = Model::controller(params).map_err(|e| MpcError::Vehicle(e.to_string()))?;
+        let hover = model.hover_thrust().unwrap_or([0.0; NU]);
+        let h = &config.horizon;
+        let start = [0.0; NX];
+        let nlp = config
+            .cost
+            .nlp(
+                model.clone(),
+                &PowerModel::from_params(params),
+                geometry.clone(),
+                &config.inspection,
+                h.stages,
+                h.stage_s,
+                h.substeps,
+                start,
+                [0.0; 3],
+            )
+            .open(h.first_corridor_stage);
+        let settings = ocp::Settings {
+            tol: config.solver.tol,
+            max_iter: config.solver.max_iter,
+            ..ocp::Settings::default()
+        };
+        let solver = Solver::new(&nlp, settings).map_err(MpcError::Setup)?;
+        Ok(PathFollower {
+            config,
+            geometry,
+            plan,
+            nlp,
+            solver,
+            model,
+            hover,
+            sigma: 0.0,
+            has_solution: false,
+            previous: Vec::new(),
+            since_previous: 0,
+            consecutive_failures: 0,
+            last_good: None,
+        })
+    }
+
+    /// Its configuration.
+    pub fn config(&self) -> &PathFollowerConfig {
+        &self.config
+    }
+
+    /// The control period (s).
+    pub fn interval(&self) -> f64 {
+        self.config.horizon.stage_s
+    }
+
+    /// The vehicle's progress along the path as the follower sees it (m).
+    pub fn progress(&self) -> f64 {
+        self.sigma
+    }
+
+    /// Forget the run: progress 0, the next solve cold.
+    pub fn reset(&mut self) {
+        self.sigma = 0.0;
+        self.has_solution = false;
+        self.previous.clear();
+        self.consecutive_failures = 0;
+        self.last_good = None;
+    }
+
+    /// σ* at time `t` (s since the start): the plan's schedule, else the path at the speed
+    /// cap from the start (the soonest finish).
+    fn schedule(&self, t: f64) -> f64 {
+        match &self.plan {
+            Some(p) => p.sigma_at_time(t),
+            None => {
+                (self.config.inspection.max_ground_speed_mps * t).clamp(0.0, self.geometry.length())
+            }
+        }
+    }
+
+    /// The command at `t` (s since the start) for the measured state.
+    pub fn step(&mut self, measured: &[f64; NX], t: f64) -> Command {
+        let started = Instant::now();
+        if !measured.iter().all(|v| v.is_finite()) || !t.is_finite() {
+            return self.fallback(StepStatus::RejectedInput, None, 0, started, measured);
+        }
+        let p = [measured[0], measured[1], measured[2]];
+        self.sigma = self
+            .geometry
+            .project(&p, self.sigma, PROJECTION_WINDOW_M)
+            .max(self.sigma);
+        let (n, h) = (self.config.horizon.stages, self.config.horizon.stage_s);
+        let targets: Vec<f64> = (0..=n).map(|k| self.schedule(t + k as f64 * h)).collect();
+        self.nlp.set_start(measured, self.sigma);
+        match self.nlp.guidance_mut() {
+            Some(g) => g.sigma.copy_from_slice(&targets),
+            None => self.nlp.set_guidance(Some(Guidance {
+                sigma: targets.clone(),
+                weight: self.config.guidance.weight_w_per_m2,
+            })),
+        }
+        let start = match (&self.last_good, self.has_solution) {
+            (_, true) => {
+                self.solver.shift_stages();
+                Start::WarmPrimal
+            }
+            // after a failure: the last good point, shifted by the steps since it was made
+            (Some(good), false) if self.since_previous < n => {
+                self.solver.iterate_mut().clone_from(good);
+                for _ in 0..=self.since_previous {
+                    self.solver.shift_stages();
+                }
+                Start::WarmPrimal
+            }
+            _ => {
+                self.cold_guess(measured, &targets, t);
+                Start::Cold
+            }
+        };
+        // a cold start (the first, or after a long failure) may take more iterations
+        if start == Start::Cold {
+            let mut settings = self.solver.settings().clone();
+            settings.max_iter = COLD_ITERATIONS.max(self.config.solver.max_iter);
+            let _ = self.solver.set_settings(settings);
+        }
+        let info = self.solver.solve(&self.nlp, start);
+        if start == Start::Cold {
+            let mut settings = self.solver.settings().clone();
+            settings.max_iter = self.config.solver.max_iter;
+            let _ = self.solver.set_settings(settings);
+        }
+        let thrust: [f64; NU] = core::array::from_fn(|j| self.solver.input(0)[j]);
+        if !info.status.is_success() || !thrust.iter().all(|v| v.is_finite()) {
+            self.has_solution = false;
+            return self.fallback(
+                StepStatus::Failed,
+                Some(info.status),
+                info.iterations,
+                started,
+                measured,
+            );
+        }
+        self.has_solution = true;
+        self.consecutive_failures = 0;
+        match &mut self.last_good {
+            Some(good) => good.clone_from(self.solver.iterate()),
+            None => self.last_good = Some(self.solver.iterate().clone()),
+        }
+        self.previous = (0..n)
+            .map(|k| core::array::from_fn(|j| self.solver.input(k)[j]))
+            .collect();
+        self.since_previous = 0;
+        self.command(
+            thrust,
+            CommandSource::Solution,
+            StepStatus::Solved,
+            Some(info.status),
+            info.iterations,
+            started,
+            measured,
+        )
+    }
+
+    /// The first solve's starting point: the measured state held, σ on the schedule, the
+    /// plan's thrust (else the hover thrust).
+    fn cold_guess(&mut self, measured: &[f64; NX], targets: &[f64], t: f64) {
+        let (n, h) = (self.config.horizon.stages, self.config.horizon.stage_s);
+        let layout = self.solver.layout().clone();
+        let z = &mut self.solver.iterate_mut().z;
+        for k in 0..=n {
+            let zk = &mut z[layout.z(k)];
+            zk[..NX].copy_from_slice(measured);
+            zk[SIGMA] = targets[k];
+            if k < n {
+                let f = match &self.plan {
+                    Some(p) => p.thrust_at_time(t + k as f64 * h),
+                    None => self.hover,
+                };
+                zk[THRUST..THRUST + NU].copy_from_slice(&f);
+                zk[THRUST + INPUTS - 1] = ((targets[k + 1] - targets[k]) / h).max(0.0);
+            }
+        }
+    }
+
+    fn fallback(
+        &mut self,
+        status: StepStatus,
+        solver_status: Option<Status>,
+        iterations: usize,
+        started: Instant,
+        measured: &[f64; NX],
+    ) -> Command {
+        self.consecutive_failures += 1;
+        self.since_previous += 1;
+        let (thrust, source) = match self.previous.get(self.since_previous) {
+            Some(f) => (*f, CommandSource::PreviousPlan(self.since_previous)),
+            None => ([0.0; NU], CommandSource::Zero),
+        };
+        self.command(
+            thrust,
+            source,
+            status,
+            solver_status,
+            iterations,
+            started,
+            measured,
+        )
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn command(
+        &self,
+        thrust: [f64; NU],
+        source: CommandSource,
+        status: StepStatus,
+        solver_status: Option<Status>,
+        iterations: usize,
+        started: Instant,
+        measured: &[f64; NX],
+    ) -> Command {
+        let bound = self.config.inspection.thrust_bound_n;
+        let thrust: [f64; NU] = core::array::from_fn(|j| {
+            let f = thrust[j];
+            if f.is_finite() {
+                f.clamp(-bound, bound)
+            } else {
+                0.0
+            }
+        });
+        let wrench = self.model.thrust_wrench(&thrust);
+        let system_power_w: f64 = (0..6).map(|i| wrench[i] * measured[6 + i]).sum();
+        let at = self.geometry.at(self.sigma);
+        let mut target = [0.0; NX];
+        target[..3].copy_from_slice(&at.position);
+        target[5] = at.yaw;
+        Command {
+            thrust,
+            target,
+            diagnostics: Diagnostics {
+                status,
+                solver_status,
+                iterations,
+                solve_time_us: started.elapsed().as_secs_f64() * 1e6,
+                predicted_cost: f64::NAN,
+                system_power_w: if system_power_w.is_finite() {
+                    system_power_w
+                } else {
+                    f64::NAN
+                },
+                planned_power_max_w: f64::NAN,
+                bounds_relaxed: false,
+                thrust_bound: bound,
+                consecutive_failures: self.consecutive_failures,
+                source,
+                power_bound_reached: false,
+                max_iter: self.config.solver.max_iter,
+                deadline_missed: false,
+                failure_action: None,
+            },
+        }
+    }
+}

@@ -1,0 +1,97 @@
+//! EO-PF in closed loop against the plant on a short L-shaped path: it covers the path inside
+//! the corridor and under the speed cap (measured by the path metrics, independently of the
+//! follower's own progress), every command is finite and within the bound, and a non-finite
+//! measurement is never solved on.
+
+use mpc::path_follower::EO_PF_TOML;
+use mpc::{CommandSource, PathFollower, PathFollowerConfig, StepStatus};
+use sim::experiment::{run_one, ControllerSpec, FollowerSpec, RunSpec};
+use sim::scenario::{ReferenceSpec, Scenario};
+use uuv::VehicleParams;
+
+const PATH: &str = "inertial_frame_id: world
+waypoints:
+- point: [0.0, 0.0, -5.0]
+  max_forward_speed: 0.28
+- point: [5.0, 0.0, -5.0]
+  max_forward_speed: 0.28
+- point: [5.0, 3.0, -5.0]
+  max_forward_speed: 0.28
+";
+
+fn config() -> PathFollowerConfig {
+    PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[]).unwrap()
+}
+
+fn path_file() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("eompc-pf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("l.yaml");
+    std::fs::write(&file, PATH).unwrap();
+    file
+}
+
+#[test]
+fn eo_pf_covers_a_short_path_inside_the_limits() {
+    let mut scenario = Scenario::new(ReferenceSpec::Waypoints(path_file()));
+    scenario.duration_s = Some(60.0);
+    let spec = RunSpec {
+        name: "eo-pf".into(),
+        controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
+            config: config(),
+            plan: None,
+        })),
+        scenario,
+    };
+    let result = run_one(&spec, &VehicleParams::rexrov2().unwrap(), &mut |_, _| {}).unwrap();
+    let m = &result.metrics;
+    let p = m.path.as_ref().expect("path metrics");
+    assert!(p.completed, "{p:?}");
+    // 8 m at ≤ 0.28 m/s takes ≥ 28.6 s
+    assert!(
+        p.completion_time_s > 8.0 / 0.28 && p.completion_time_s < 45.0,
+        "{p:?}"
+    );
+    assert!(p.cross_track_max_m < 0.5, "{p:?}");
+    assert!(p.ground_speed_max_mps < 0.28 * 1.02, "{p:?}");
+    assert_eq!((m.nonfinite_commands, m.failures), (0, 0), "{m:?}");
+    assert!(m.max_abs_command_n <= 800.0, "{m:?}");
+}
+
+#[test]
+fn a_non_finite_measurement_is_not_solved_on() {
+    let traj = sim::scenario::ReferenceSpec::Waypoints(path_file())
+        .load()
+        .unwrap();
+    let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
+    let mut f =
+        PathFollower::new(config(), &VehicleParams::rexrov2().unwrap(), geometry, None).unwrap();
+    let mut x = [0.0; 12];
+    x[2] = -5.0;
+    let first = f.step(&x, 0.0);
+    assert_eq!(first.diagnostics.status, StepStatus::Solved);
+    x[7] = f64::NAN;
+    let bad = f.step(&x, 0.2);
+    assert_eq!(bad.diagnostics.status, StepStatus::RejectedInput);
+    assert_eq!(bad.diagnostics.source, CommandSource::PreviousPlan(1));
+    assert!(bad.thrust.iter().all(|v| v.is_finite() && v.abs() <= 800.0));
+}
+
+#[test]
+fn bad_follower_settings_are_named() {
+    for (set, field) in [
+        ("horizon.stages=1", "horizon.stages"),
+        (
+            "horizon.first_corridor_stage=0",
+            "horizon.first_corridor_stage",
+        ),
+        ("guidance.weight_w_per_m2=-1", "guidance.weight_w_per_m2"),
+        ("cost.thrust_eps_n=0", "cost.thrust_eps_n"),
+        ("inspection.cross_track_m=nan", "inspection.cross_track_m"),
+    ] {
+        let e = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[set.into()])
+            .expect_err(set)
+            .to_string();
+        assert!(e.contains(field), "{set}: {e}");
+    }
+}
