@@ -51,6 +51,8 @@ pub struct PathFollower {
     /// The last successful solve's point, to warm-start from after a failure (shifted by the
     /// steps since); its buffers are reused, so keeping it allocates nothing after the first.
     last_good: Option<ocp::Iterate>,
+    /// σ*_k of the step (a buffer reused from step to step).
+    targets: Vec<f64>,
 }
 
 impl PathFollower {
@@ -109,6 +111,7 @@ impl PathFollower {
             since_previous: 0,
             consecutive_failures: 0,
             last_good: None,
+            targets: Vec::new(),
         })
     }
 
@@ -159,7 +162,9 @@ impl PathFollower {
             .project(&p, self.sigma, PROJECTION_WINDOW_M)
             .max(self.sigma);
         let (n, h) = (self.config.horizon.stages, self.config.horizon.stage_s);
-        let targets: Vec<f64> = (0..=n).map(|k| self.schedule(t + k as f64 * h)).collect();
+        let mut targets = std::mem::take(&mut self.targets);
+        targets.clear();
+        targets.extend((0..=n).map(|k| self.schedule(t + k as f64 * h)));
         self.nlp.set_start(measured, self.sigma);
         match self.nlp.guidance_mut() {
             Some(g) => g.sigma.copy_from_slice(&targets),
@@ -193,6 +198,7 @@ impl PathFollower {
             let _ = self.solver.set_settings(settings);
         }
         let info = self.solver.solve(&self.nlp, start);
+        self.targets = targets;
         if start == Start::Cold {
             let mut settings = self.solver.settings().clone();
             settings.max_iter = self.config.solver.max_iter;
@@ -215,9 +221,11 @@ impl PathFollower {
             Some(good) => good.clone_from(self.solver.iterate()),
             None => self.last_good = Some(self.solver.iterate().clone()),
         }
-        self.previous = (0..n)
-            .map(|k| core::array::from_fn(|j| self.solver.input(k)[j]))
-            .collect();
+        self.previous.clear();
+        for k in 0..n {
+            let u = self.solver.input(k);
+            self.previous.push(core::array::from_fn(|j| u[j]));
+        }
         self.since_previous = 0;
         self.command(
             thrust,
