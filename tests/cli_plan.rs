@@ -99,3 +99,42 @@ fn bad_limits_exit_2_naming_the_field() {
     let out = eompc(&["--current", "nan"]);
     assert_eq!(out.status.code(), Some(2), "{out:?}");
 }
+
+#[test]
+fn eo_pf_bad_input_exits_2_naming_it() {
+    let sim = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_eompc"))
+            .arg("simulate")
+            .args(args)
+            .output()
+            .expect("eompc runs")
+    };
+    for (args, named) in [
+        (
+            &["--controller", "co-mpc1", "--plan", "plan.csv"][..],
+            "--plan",
+        ),
+        (
+            &["--controller", "eo-pf", "--plan", "/nonexistent/plan.csv"][..],
+            "plan.csv",
+        ),
+        (
+            &["--controller", "eo-pf", "--set", "horizon.stages=0"][..],
+            "horizon.stages",
+        ),
+        (
+            &[
+                "--controller",
+                "eo-pf",
+                "--set",
+                "guidance.weight_w_per_m2=-1",
+            ][..],
+            "guidance.weight_w_per_m2",
+        ),
+    ] {
+        let out = sim(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {out:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(named), "{args:?}: {err}");
+    }
+}

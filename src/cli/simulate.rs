@@ -158,6 +158,9 @@ fn follower(args: &Args) -> Result<FollowerSpec, CliError> {
 /// Run `eompc simulate`.
 pub fn run(args: Args) -> Result<(), CliError> {
     let params = vehicle_params(args.vehicle.as_deref())?;
+    if args.plan.is_some() && args.controller != SimController::EoPf {
+        return Err(CliError("--plan guides --controller eo-pf only".into()));
+    }
     let controller = match args.controller {
         SimController::Idle => ControllerSpec::Idle,
         SimController::EoPf => ControllerSpec::PathFollower(Box::new(follower(&args)?)),
