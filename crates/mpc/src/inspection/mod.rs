@@ -9,6 +9,7 @@ pub mod energy;
 pub mod limits;
 pub mod path_nlp;
 pub mod plan;
+pub mod regularisation;
 
 pub use corridor::{CorridorPoint, StageIndex};
 pub use cost::PathCost;
