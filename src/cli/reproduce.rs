@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use mpc::Variant;
-use sim::experiment::{run_all, RunResult, ScenarioSet};
+use sim::experiment::{run_all, ControllerSpec, FollowerSpec, RunResult, RunSpec, ScenarioSet};
 
 use super::load::{controller_config, vehicle_params};
 use super::output::{json, progress_bar, write_atomically, write_run, write_run_mcap};
@@ -43,6 +43,10 @@ pub struct Args {
     /// Also record each run as `run.mcap` in its folder (ROS 2 messages: Foxglove, `ros2 bag`).
     #[arg(long)]
     pub mcap: bool,
+    /// Leave out the report's "Beyond the study" section (EO-PF at each current and the
+    /// plan's bound at 0 m/s).
+    #[arg(long)]
+    pub no_beyond: bool,
 }
 
 /// The study's set, narrowed by the flags.
@@ -79,13 +83,95 @@ fn run_dir(out: &Path, run: &RunResult) -> PathBuf {
     out.join("runs").join(&run.spec.name)
 }
 
+/// EO-PF (its embedded configuration, its own schedule) at each current of the set.
+fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
+    let config = mpc::PathFollowerConfig::with_overrides(
+        mpc::path_follower::EO_PF_TOML,
+        "configs/controllers/eo-pf.toml",
+        &[],
+    )
+    .map_err(|e| CliError(e.to_string()))?;
+    Ok(set
+        .currents_mps
+        .iter()
+        .map(|&speed| {
+            let mut scenario = set.scenario.clone();
+            scenario.current.speed_mps = speed;
+            RunSpec {
+                name: format!("eo-pf-current-{speed:.1}"),
+                controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
+                    config: config.clone(),
+                    plan: None,
+                })),
+                scenario,
+            }
+        })
+        .collect())
+}
+
+/// The report's "Beyond the study": CO-MPC1 against EO-PF, and the plan's bound at 0 m/s when
+/// the runs are the whole mission (a plan in a current takes minutes: `eompc plan --current`).
+fn beyond_section(
+    args: &Args,
+    study: &[RunResult],
+    followers: &[RunResult],
+    params: &uuv::VehicleParams,
+) -> Result<String, CliError> {
+    let co: Vec<(f64, &sim::closed_loop::Metrics)> = study
+        .iter()
+        .filter(|r| r.variant() == Some(Variant::CoMpc1))
+        .map(|r| (r.current_mps(), &r.metrics))
+        .collect();
+    let pf: Vec<(f64, &sim::closed_loop::Metrics)> = followers
+        .iter()
+        .map(|r| (r.current_mps(), &r.metrics))
+        .collect();
+    let mut bounds = Vec::new();
+    let whole = args.duration.is_none();
+    if whole && followers.iter().any(|r| r.current_mps() == 0.0) {
+        let config = super::plan::plan_config(None, &[])?;
+        let reference = followers[0].spec.scenario.reference.clone();
+        let (mission, _) = super::plan::mission(&config, &reference, params.clone(), [0.0, 90.0])?;
+        let out = plan::plan(&config, &mission).map_err(|e| CliError(e.to_string()))?;
+        let s = &out.solved;
+        bounds.push(report::study::beyond::PlanBound {
+            current_mps: 0.0,
+            energy_wh: s.energy_wh,
+            duration_s: s.duration_s,
+            status: format!("{:?}", s.info.status),
+            kkt_residual: s
+                .kkt
+                .stationarity_relative
+                .max(s.kkt.primal)
+                .max(s.kkt.complementarity),
+        });
+    }
+    let note = if whole {
+        "not planned here: a plan in a current takes minutes, `eompc plan --current`"
+    } else {
+        "not planned: the runs are shortened by --duration"
+    };
+    let corridor = match &followers.first().map(|r| &r.spec.controller) {
+        Some(ControllerSpec::PathFollower(f)) => f.config.inspection.cross_track_m,
+        _ => f64::INFINITY,
+    };
+    Ok(report::study::beyond::beyond_markdown(
+        &co, &pf, &bounds, note, corridor,
+    ))
+}
+
 /// Run `eompc reproduce`.
 pub fn run(args: Args) -> Result<(), CliError> {
     let jobs = parse::jobs(args.jobs)?;
     // Everything that can fail on input is checked before the runs start.
     let params = vehicle_params(None)?;
     let set = scenario_set(&args)?;
-    let specs = set.runs(|v| controller_config(v, None, &args.set))?;
+    let mut specs = set.runs(|v| controller_config(v, None, &args.set))?;
+    let beyond = !args.no_beyond && set.controllers.contains(&Variant::CoMpc1);
+    let study_runs = specs.len();
+    if beyond {
+        specs.extend(follower_specs(&set)?);
+    }
     let steps: usize = specs
         .iter()
         .map(|s| {
@@ -103,10 +189,20 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let outcomes = run_all(&specs, &params, jobs, &|| bar.inc(1));
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    let runs: Vec<RunResult> = outcomes
+    let mut runs: Vec<RunResult> = outcomes
         .into_iter()
         .collect::<Result<_, _>>()
         .map_err(|e| CliError(e.to_string()))?;
+    let followers = runs.split_off(study_runs);
+    let follower_count = followers.len();
+    for r in &followers {
+        write_run(&run_dir(&args.out, r), &r.log, &r.metrics, None)?;
+    }
+    let beyond_markdown = if beyond {
+        Some(beyond_section(&args, &runs, &followers, &params)?)
+    } else {
+        None
+    };
     for r in &runs {
         let dir = run_dir(&args.out, r);
         write_run(&dir, &r.log, &r.metrics, r.controller_config())?;
@@ -140,11 +236,17 @@ pub fn run(args: Args) -> Result<(), CliError> {
         overrides: args.set.clone(),
         wall_s: wall,
         jobs,
+        beyond_markdown,
     };
     let report_path = report::study::write::write_study(&args.out, runs, &params, &context)
         .map_err(|e| CliError(e.to_string()))?;
     println!(
-        "{n} runs in {wall:.1} s wall time ({jobs} jobs) → {}",
+        "{n} runs of the study{} in {wall:.1} s wall time ({jobs} jobs) → {}",
+        if follower_count > 0 {
+            format!(" and {follower_count} of EO-PF")
+        } else {
+            String::new()
+        },
         report_path.display()
     );
     for line in lines {

@@ -1,6 +1,7 @@
 //! The study's content: its runs, the paper's numbers, the tables, the figures, the convexity
-//! test, the findings and the report.
+//! test, the findings, the report and what lies beyond the study (EO-PF and the plan).
 
+pub mod beyond;
 pub mod convexity;
 pub mod figures;
 pub mod findings;

@@ -22,6 +22,8 @@ pub struct ReportContext {
     pub wall_s: f64,
     /// Parallel jobs.
     pub jobs: usize,
+    /// The "Beyond the study" section, when it was run.
+    pub beyond_markdown: Option<String>,
 }
 
 fn relative(base: &Path, p: &Path) -> String {
@@ -42,9 +44,15 @@ pub fn write_report(
     let _ = writeln!(
         s,
         "# Reproduction of the study: energy-optimal MPC for a UUV inspecting a fish net-pen\n\n\
-         Produced by `{}`: {} closed-loop runs in {:.1} s of wall time on {} parallel jobs.\n",
+         Produced by `{}`: {} closed-loop runs of the study{} in {:.1} s of wall time on {} \
+         parallel jobs.\n",
         context.command,
         reproduction.runs().len(),
+        if context.beyond_markdown.is_some() {
+            " and those of \"Beyond the study\""
+        } else {
+            ""
+        },
         context.wall_s,
         context.jobs
     );
@@ -58,6 +66,9 @@ pub fn write_report(
         "## The study's findings in our runs\n\n{}",
         to_markdown(findings)
     );
+    if let Some(beyond) = &context.beyond_markdown {
+        let _ = writeln!(s, "{}\n", beyond.trim_end());
+    }
     let _ = writeln!(s, "## Tables 3–7: ours beside the paper's\n");
     for t in tables {
         let _ = writeln!(s, "{}\n", t.markdown.trim_end());

@@ -26,6 +26,8 @@ pub struct RunContext {
     pub wall_s: f64,
     /// Parallel jobs.
     pub jobs: usize,
+    /// The "Beyond the study" section, when it was run.
+    pub beyond_markdown: Option<String>,
 }
 
 fn write_text(path: &Path, text: &str) -> Result<(), ReproductionError> {
@@ -99,6 +101,7 @@ pub fn write_study(
         setup_markdown: setup_markdown(&repro, params, path_summary.as_ref(), &context.overrides),
         wall_s: context.wall_s,
         jobs: context.jobs,
+        beyond_markdown: context.beyond_markdown.clone(),
     };
     Ok(write_report(
         dir,

@@ -1,0 +1,182 @@
+//! The report's "Beyond the study" section: the study's CO-MPC1 against EO-PF (the
+//! energy-optimal path follower) on the same plant, path and currents, and the plan's bound
+//! where it was computed — every sentence chosen by the numbers.
+
+use std::fmt::Write as _;
+
+use sim::closed_loop::Metrics;
+
+/// The whole-mission plan's bound at one current.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanBound {
+    /// Current speed (m/s).
+    pub current_mps: f64,
+    /// The plan's energy (Wh).
+    pub energy_wh: f64,
+    /// Its duration (s).
+    pub duration_s: f64,
+    /// The solver's status.
+    pub status: String,
+    /// Its KKT residual, recomputed outside the solver.
+    pub kkt_residual: f64,
+}
+
+/// A run's energy to the end of the path, if it got there.
+fn to_end(m: &Metrics) -> Option<f64> {
+    m.path
+        .as_ref()
+        .filter(|p| p.completed)
+        .map(|p| p.energy_to_completion_wh)
+}
+
+fn cell(m: &Metrics) -> String {
+    match (to_end(m), &m.path) {
+        (Some(e), Some(p)) => format!(
+            "{e:.2} Wh (at {:.1} s), cross-track max {:.3} m",
+            p.completion_time_s, p.cross_track_max_m
+        ),
+        (None, Some(p)) => format!(
+            "did not cover the path ({:.2} Wh over the run, cross-track max {:.3} m)",
+            m.energy_wh, p.cross_track_max_m
+        ),
+        _ => format!("{:.2} Wh over the run", m.energy_wh),
+    }
+}
+
+/// The section: `study` and `follower` are (current, metrics) of CO-MPC1 and EO-PF; `bounds`
+/// the plans computed; `plan_note` says why a current has none; `corridor_m` EO-PF's corridor.
+pub fn beyond_markdown(
+    study: &[(f64, &Metrics)],
+    follower: &[(f64, &Metrics)],
+    bounds: &[PlanBound],
+    plan_note: &str,
+    corridor_m: f64,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "## Beyond the study\n\n\
+         The same plant, path and currents with EO-PF (`--controller eo-pf`, its own schedule: \
+         the path at the speed cap; configs/controllers/eo-pf.toml) beside the study's CO-MPC1, \
+         and the whole-mission plan's bound (`eompc plan`). Energies are to the end of the path \
+         (the run's energy when its projection reached the path's end).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| current (m/s) | CO-MPC1 | EO-PF | EO-PF failed solves | plan (bound) |\n|---|---|---|---|---|"
+    );
+    let mut sentences = Vec::new();
+    for (c, f) in follower {
+        let co = study.iter().find(|(sc, _)| sc == c).map(|(_, m)| *m);
+        let bound = bounds.iter().find(|b| b.current_mps == *c);
+        let _ = writeln!(
+            s,
+            "| {c:.1} | {} | {} | {} | {} |",
+            co.map_or("–".to_string(), cell),
+            cell(f),
+            f.failures,
+            bound.map_or(format!("– ({plan_note})"), |b| format!(
+                "{:.2} Wh over {:.1} s ({}, KKT {:.1e})",
+                b.energy_wh, b.duration_s, b.status, b.kkt_residual
+            ))
+        );
+        match (co.and_then(to_end), to_end(f)) {
+            (Some(a), Some(b)) => sentences.push(format!(
+                "At {c:.1} m/s EO-PF needs {:.1} % {} than CO-MPC1 to cover the path.",
+                100.0 * (a - b).abs() / a,
+                if b < a { "less" } else { "more" }
+            )),
+            (Some(_), None) => sentences.push(format!(
+                "At {c:.1} m/s EO-PF did not cover the path; CO-MPC1 did."
+            )),
+            (None, Some(_)) => sentences.push(format!(
+                "At {c:.1} m/s EO-PF covered the path and CO-MPC1 did not (within 0.1 m of its end \
+                 when its run stopped)."
+            )),
+            (None, None) => sentences.push(format!(
+                "At {c:.1} m/s neither covered the path within the run."
+            )),
+        }
+        let off = f.path.as_ref().map_or(0.0, |p| p.cross_track_max_m);
+        if off > corridor_m {
+            sentences.push(format!(
+                "EO-PF left its {corridor_m} m corridor by up to {:.2} m{}.",
+                off - corridor_m,
+                if *c > 0.0 {
+                    ": its model knows no current, and its limits are hard constraints on that model"
+                } else {
+                    ""
+                }
+            ));
+        }
+        if let (Some(b), Some(e)) = (bound, to_end(f)) {
+            sentences.push(format!(
+                "At {c:.1} m/s EO-PF spends {:.1} % {} the plan's bound.",
+                100.0 * (e - b.energy_wh).abs() / b.energy_wh,
+                if e >= b.energy_wh { "above" } else { "below" }
+            ));
+        }
+    }
+    let _ = writeln!(s, "\n{}\n", sentences.join(" "));
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::synthetic;
+    use sim::closed_loop::PathMetrics;
+
+    /// Metrics of a synthetic run with the path metrics set: `energy` to the end if `covered`.
+    fn metrics_with_path(energy: f64, covered: bool) -> Metrics {
+        let rows = synthetic::rows(10, |_, _| {});
+        let mut m = synthetic::run(mpc::Variant::CoMpc1, 0.0, rows, 0.0).metrics;
+        m.energy_wh = energy;
+        m.path = Some(PathMetrics {
+            path_length_m: 117.0,
+            completed: covered,
+            completion_time_s: if covered { 420.0 } else { f64::NAN },
+            cross_track_mae_m: 0.1,
+            cross_track_max_m: 0.4,
+            ground_speed_max_mps: 0.28,
+            heading_error_max_deg: 10.0,
+            energy_per_metre_wh: energy / 117.0,
+            energy_to_completion_wh: if covered { energy } else { f64::NAN },
+        });
+        m
+    }
+
+    #[test]
+    fn the_sentences_follow_the_numbers() {
+        let (a, b) = (metrics_with_path(78.0, true), metrics_with_path(68.0, true));
+        let bound = PlanBound {
+            current_mps: 0.0,
+            energy_wh: 66.0,
+            duration_s: 423.0,
+            status: "Solved".into(),
+            kkt_residual: 1e-9,
+        };
+        let text = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[bound], "", 0.5);
+        assert!(text.contains("12.8 % less than CO-MPC1"), "{text}");
+        assert!(text.contains("3.0 % above the plan's bound"), "{text}");
+        assert!(!text.contains("corridor"), "{text}");
+        let mut lost = metrics_with_path(30.0, false);
+        lost.path.as_mut().unwrap().cross_track_max_m = 12.0;
+        let text = beyond_markdown(&[(0.5, &a)], &[(0.5, &lost)], &[], "not planned", 0.5);
+        assert!(
+            text.contains("EO-PF did not cover the path; CO-MPC1 did"),
+            "{text}"
+        );
+        assert!(
+            text.contains("by up to 11.50 m: its model knows no current"),
+            "{text}"
+        );
+        assert!(!text.contains("less than"), "{text}");
+        let short = metrics_with_path(1.0, false);
+        let text = beyond_markdown(&[(0.0, &short)], &[(0.0, &short)], &[], "", 0.5);
+        assert!(
+            text.contains("neither covered the path") && !text.contains("knows no current"),
+            "{text}"
+        );
+    }
+}
