@@ -88,6 +88,10 @@ fn bad_follower_settings_are_named() {
         ("guidance.weight_w_per_m2=-1", "guidance.weight_w_per_m2"),
         ("cost.thrust_eps_n=0", "cost.thrust_eps_n"),
         ("inspection.cross_track_m=nan", "inspection.cross_track_m"),
+        (
+            "model.current_world_mps=[0.0, 1e9, 0.0]",
+            "model.current_world_mps",
+        ),
     ] {
         let e = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[set.into()])
             .expect_err(set)

@@ -24,6 +24,9 @@ pub struct PathFollowerConfig {
     pub guidance: GuidanceConfig,
     /// The solver.
     pub solver: FollowerSolver,
+    /// What the model knows of the sea.
+    #[serde(default)]
+    pub model: FollowerModel,
 }
 
 /// The receding horizon.
@@ -56,6 +59,25 @@ pub struct FollowerSolver {
     pub tol: f64,
     /// Iteration limit per step.
     pub max_iter: usize,
+    /// Exact dynamics Hessian or Gauss–Newton.
+    #[serde(default = "exact")]
+    pub hessian: ocp::HessianMode,
+}
+
+fn exact() -> ocp::HessianMode {
+    ocp::HessianMode::Exact
+}
+
+/// What the follower's model knows of the sea.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FollowerModel {
+    /// A constant world-frame current the model predicts with (m/s) — given, the way the plan
+    /// is given one (`eompc plan --current`), not estimated. Zero: the study's model. A
+    /// current makes each solve ≈ 20× slower (the in-current derivatives take the
+    /// dual-number path).
+    #[serde(default)]
+    pub current_world_mps: [f64; 3],
 }
 
 impl PathFollowerConfig {
@@ -129,6 +151,17 @@ impl PathFollowerConfig {
             return bad(
                 "solver.tol",
                 format!("must be positive, got {}", self.solver.tol),
+            );
+        }
+        if let Some(v) = self
+            .model
+            .current_world_mps
+            .iter()
+            .find(|v| !(v.is_finite() && v.abs() <= 5.0))
+        {
+            return bad(
+                "model.current_world_mps",
+                format!("each component must be within ±5 m/s, got {v}"),
             );
         }
         if !(1..=10_000).contains(&self.solver.max_iter) {

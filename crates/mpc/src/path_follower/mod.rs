@@ -88,12 +88,13 @@ impl PathFollower {
                 h.stage_s,
                 h.substeps,
                 start,
-                [0.0; 3],
+                config.model.current_world_mps,
             )
             .open(h.first_corridor_stage);
         let settings = ocp::Settings {
             tol: config.solver.tol,
             max_iter: config.solver.max_iter,
+            hessian: config.solver.hessian,
             ..ocp::Settings::default()
         };
         let solver = Solver::new(&nlp, settings).map_err(MpcError::Setup)?;
