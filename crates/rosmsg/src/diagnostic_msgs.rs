@@ -1,7 +1,7 @@
 //! `diagnostic_msgs`: the ROS-standard status report (shown by rqt_robot_monitor, Foxglove).
 
 use crate::cdr::{CdrReader, CdrWriter, DecodeError};
-use crate::message::{push_dependency, Message};
+use crate::message::{decode_sequence, encode_sequence, push_dependency, Message};
 use crate::std_msgs::Header;
 use serde::{Deserialize, Serialize};
 
@@ -100,10 +100,7 @@ byte level\nstring name\nstring message\nstring hardware_id\ndiagnostic_msgs/Key
         w.string(&self.name);
         w.string(&self.message);
         w.string(&self.hardware_id);
-        w.sequence_len(self.values.len());
-        for kv in &self.values {
-            kv.encode(w);
-        }
+        encode_sequence(w, &self.values);
     }
     fn decode(r: &mut CdrReader<'_>) -> Result<Self, DecodeError> {
         let level = r.u8("status.level")?;
@@ -111,10 +108,7 @@ byte level\nstring name\nstring message\nstring hardware_id\ndiagnostic_msgs/Key
         let message = r.string("status.message")?;
         let hardware_id = r.string("status.hardware_id")?;
         // A key-value pair is at least two string lengths: 8 bytes.
-        let n = r.sequence_len("status.values", 8)?;
-        let values = (0..n)
-            .map(|_| KeyValue::decode(r))
-            .collect::<Result<_, _>>()?;
+        let values = decode_sequence(r, "status.values", 8)?;
         Ok(DiagnosticStatus {
             level,
             name,
@@ -144,18 +138,12 @@ impl Message for DiagnosticArray {
     }
     fn encode(&self, w: &mut CdrWriter) {
         self.header.encode(w);
-        w.sequence_len(self.status.len());
-        for s in &self.status {
-            s.encode(w);
-        }
+        encode_sequence(w, &self.status);
     }
     fn decode(r: &mut CdrReader<'_>) -> Result<Self, DecodeError> {
         let header = Header::decode(r)?;
         // A status is at least a byte and four lengths: 17 bytes.
-        let n = r.sequence_len("status", 17)?;
-        let status = (0..n)
-            .map(|_| DiagnosticStatus::decode(r))
-            .collect::<Result<_, _>>()?;
+        let status = decode_sequence(r, "status", 17)?;
         Ok(DiagnosticArray { header, status })
     }
 }

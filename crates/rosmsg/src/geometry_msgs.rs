@@ -217,3 +217,54 @@ covariance_message!(
     "geometry_msgs/Twist twist\nfloat64[36] covariance\n",
     "The twist." twist: Twist
 );
+
+pair_message!(
+    /// `geometry_msgs/msg/PoseStamped`: a pose in `header.frame_id` at `header.stamp`.
+    PoseStamped,
+    "geometry_msgs/msg/PoseStamped",
+    "std_msgs/Header header\ngeometry_msgs/Pose pose\n",
+    "Stamp and frame." header: Header,
+    "The pose." pose: Pose
+);
+pair_message!(
+    /// `geometry_msgs/msg/Transform`: where a child frame is in its parent.
+    Transform,
+    "geometry_msgs/msg/Transform",
+    "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n",
+    "Origin of the child in the parent [m]." translation: Vector3,
+    "Orientation of the child in the parent." rotation: Quaternion
+);
+
+/// `geometry_msgs/msg/TransformStamped`: the transform from `header.frame_id` (the parent)
+/// to `child_frame_id`, as tf2 broadcasts it.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TransformStamped {
+    /// Stamp, and the parent frame.
+    pub header: Header,
+    /// The child frame.
+    pub child_frame_id: String,
+    /// The child's pose in the parent.
+    pub transform: Transform,
+}
+
+impl Message for TransformStamped {
+    const TYPE_NAME: &'static str = "geometry_msgs/msg/TransformStamped";
+    const FIELDS: &'static str =
+        "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform\n";
+    fn dependencies(out: &mut Vec<(&'static str, &'static str)>) {
+        push_dependency::<Header>(out);
+        push_dependency::<Transform>(out);
+    }
+    fn encode(&self, w: &mut CdrWriter) {
+        self.header.encode(w);
+        w.string(&self.child_frame_id);
+        self.transform.encode(w);
+    }
+    fn decode(r: &mut CdrReader<'_>) -> Result<Self, DecodeError> {
+        Ok(TransformStamped {
+            header: Header::decode(r)?,
+            child_frame_id: r.string("child_frame_id")?,
+            transform: Transform::decode(r)?,
+        })
+    }
+}

@@ -17,6 +17,7 @@ pub mod geometry_msgs;
 pub mod message;
 pub mod nav_msgs;
 pub mod std_msgs;
+pub mod tf2_msgs;
 pub mod uuv_msgs;
 pub mod vehicle_state;
 
@@ -24,12 +25,13 @@ pub use builtin_interfaces::Time;
 pub use cdr::{CdrReader, CdrWriter, DecodeError};
 pub use diagnostic_msgs::{DiagnosticArray, DiagnosticStatus, KeyValue, Level};
 pub use geometry_msgs::{
-    Point, Pose, PoseWithCovariance, Quaternion, Twist, TwistWithCovariance, Vector3, Wrench,
-    WrenchStamped,
+    Point, Pose, PoseStamped, PoseWithCovariance, Quaternion, Transform, TransformStamped, Twist,
+    TwistWithCovariance, Vector3, Wrench, WrenchStamped,
 };
 pub use message::{dds_type_name, Message};
-pub use nav_msgs::Odometry;
+pub use nav_msgs::{Odometry, Path};
 pub use std_msgs::{Empty, Float64MultiArray, Header, MultiArrayDimension, MultiArrayLayout};
+pub use tf2_msgs::TFMessage;
 pub use uuv_msgs::FloatStamped;
 pub use vehicle_state::{
     euler_from_quaternion, odometry_from_state, quaternion_from_euler, state_from_odometry,

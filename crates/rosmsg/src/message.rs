@@ -73,3 +73,22 @@ pub fn push_dependency<M: Message>(out: &mut Vec<(&'static str, &'static str)>) 
     out.push((M::TYPE_NAME, M::FIELDS));
     M::dependencies(out);
 }
+
+/// Append a sequence of messages (`pkg/Type[]`): the count, then each element.
+pub fn encode_sequence<M: Message>(w: &mut CdrWriter, items: &[M]) {
+    w.sequence_len(items.len());
+    for item in items {
+        item.encode(w);
+    }
+}
+
+/// Read a sequence of messages whose elements take at least `min_element_size` bytes (so a
+/// corrupt count is refused before anything is allocated).
+pub fn decode_sequence<M: Message>(
+    r: &mut CdrReader<'_>,
+    field: &'static str,
+    min_element_size: usize,
+) -> Result<Vec<M>, DecodeError> {
+    let n = r.sequence_len(field, min_element_size)?;
+    (0..n).map(|_| M::decode(r)).collect()
+}

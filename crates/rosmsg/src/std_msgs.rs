@@ -2,7 +2,7 @@
 
 use crate::builtin_interfaces::Time;
 use crate::cdr::{CdrReader, CdrWriter, DecodeError};
-use crate::message::{push_dependency, Message};
+use crate::message::{decode_sequence, encode_sequence, push_dependency, Message};
 use serde::{Deserialize, Serialize};
 
 /// `std_msgs/msg/Header`: when, and in which frame.
@@ -109,20 +109,13 @@ impl Message for MultiArrayLayout {
         push_dependency::<MultiArrayDimension>(out);
     }
     fn encode(&self, w: &mut CdrWriter) {
-        w.sequence_len(self.dim.len());
-        for d in &self.dim {
-            d.encode(w);
-        }
+        encode_sequence(w, &self.dim);
         w.u32(self.data_offset);
     }
     fn decode(r: &mut CdrReader<'_>) -> Result<Self, DecodeError> {
         // An element is at least a string length and two u32: 12 bytes.
-        let n = r.sequence_len("layout.dim", 12)?;
-        let dim = (0..n)
-            .map(|_| MultiArrayDimension::decode(r))
-            .collect::<Result<_, _>>()?;
         Ok(MultiArrayLayout {
-            dim,
+            dim: decode_sequence(r, "layout.dim", 12)?,
             data_offset: r.u32("layout.data_offset")?,
         })
     }

@@ -56,6 +56,38 @@ fn all_types_round_trip() {
         status: vec![status.clone(), DiagnosticStatus::default()],
     });
     round_trip(status);
+    let pose = odometry_from_state(
+        stamp,
+        "world",
+        "",
+        &[1.0, -2.0, -3.0, 0.1, 0.2, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    )
+    .pose
+    .pose;
+    let pose_stamped = PoseStamped {
+        header: Header::new(stamp, "world"),
+        pose: pose.clone(),
+    };
+    round_trip(pose_stamped.clone());
+    let position = pose.position;
+    let orientation = pose.orientation;
+    round_trip(Path {
+        header: Header::new(stamp, "world"),
+        poses: vec![pose_stamped.clone(), PoseStamped::default(), pose_stamped],
+    });
+    let transform = TransformStamped {
+        header: Header::new(stamp, "world"),
+        child_frame_id: "rexrov2/base_link".into(),
+        transform: Transform {
+            translation: Vector3::from_array(position.to_array()),
+            rotation: orientation,
+        },
+    };
+    round_trip(transform.clone());
+    round_trip(TFMessage {
+        transforms: vec![transform, TransformStamped::default()],
+    });
+    round_trip(TFMessage::default());
 }
 
 #[test]
