@@ -15,7 +15,7 @@ fn simulate_mcap_decodes_with_the_mcap_projects_ros2_reader() {
         return;
     };
     let dir = std::env::temp_dir().join(format!("eompc-node-mcap-{}", std::process::id()));
-    let mcap = dir.join("run.mcap");
+    let bag = dir.join("bag");
     let status = Command::new(env!("CARGO_BIN_EXE_eompc"))
         .args([
             "simulate",
@@ -29,7 +29,8 @@ fn simulate_mcap_decodes_with_the_mcap_projects_ros2_reader() {
         .arg("--out")
         .arg(&dir)
         .arg("--mcap")
-        .arg(&mcap)
+        .arg(&bag)
+        .args(["--start-time", "0"])
         .status()
         .expect("run eompc simulate");
     assert!(status.success());
@@ -37,7 +38,7 @@ fn simulate_mcap_decodes_with_the_mcap_projects_ros2_reader() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap();
     let out = Command::new(&py)
         .arg(root().join("tests/interop/read_mcap.py"))
-        .arg(&mcap)
+        .arg(bag.join("bag_0.mcap"))
         .output()
         .expect("run read_mcap.py");
     assert!(

@@ -1,4 +1,4 @@
-//! What the subcommands write: files atomically, a run's folder, MCAP, progress on stderr.
+//! What the subcommands write: files atomically, a run's folder, a ROS 2 bag, progress on stderr.
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -62,11 +62,18 @@ pub fn write_result(dir: &Path, result: &sim::experiment::RunResult) -> Result<(
     )
 }
 
-/// Write the run as MCAP to `path` (its folder created), rotor speeds with `params`' C_T.
-pub fn write_run_mcap(path: &Path, log: &Log, params: &uuv::VehicleParams) -> Result<(), CliError> {
+/// Write the run as a ROS 2 bag folder at `path` (its parent created), rotor speeds with
+/// `params`' C_T, run time 0 at `start_time_ns` on the bag's clock.
+pub fn write_run_bag(
+    path: &Path,
+    log: &Log,
+    params: &uuv::VehicleParams,
+    start_time_ns: u64,
+) -> Result<(), CliError> {
     create_parent_dir(path)?;
     let options = sim::record::RecorderOptions {
         rotor_coefficient: Some(params.thrusters.rotor_coefficient),
+        start_time_ns,
         ..Default::default()
     };
     sim::record::write_log(path, log, options).map_err(|e| CliError::context(path.display(), e))?;

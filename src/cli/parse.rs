@@ -39,6 +39,12 @@ pub fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
+/// A bag's start time: nanoseconds since the Unix epoch or an RFC 3339 date-time
+/// ([`sim::record::clock::parse_start_time`]).
+pub fn start_time(s: &str) -> Result<u64, String> {
+    sim::record::clock::parse_start_time(s)
+}
+
 /// `X,Y,Z`, three finite numbers.
 pub fn position(s: &str) -> Result<[f64; 3], String> {
     let parts: Vec<&str> = s.split(',').collect();

@@ -9,9 +9,12 @@ use mpc::Variant;
 use sim::experiment::{run_all, RunResult, ScenarioSet};
 
 use super::load::{controller_config, vehicle_params};
-use super::output::{json, progress_bar, write_atomically, write_run, write_run_mcap};
+use super::output::{json, progress_bar, write_atomically, write_run, write_run_bag};
 use super::parse;
 use super::CliError;
+
+/// The bag folder of a run in its folder (`--mcap`).
+const BAG_DIR: &str = "bag";
 
 /// Arguments of `eompc reproduce`.
 #[derive(clap::Args, Debug)]
@@ -40,9 +43,14 @@ pub struct Args {
     /// Show progress (default: when standard error is a terminal).
     #[arg(long)]
     pub progress: bool,
-    /// Also record each run as `run.mcap` in its folder (ROS 2 messages: Foxglove, `ros2 bag`).
+    /// Also record each run as a ROS 2 bag, the folder `bag/` in its folder (`bag_0.mcap`,
+    /// `metadata.yaml`: `ros2 bag info/play`, Foxglove).
     #[arg(long)]
     pub mcap: bool,
+    /// The bag time of every run's start, so the runs' bags play side by side: nanoseconds
+    /// since the Unix epoch or an RFC 3339 date-time [default: the wall clock at the start].
+    #[arg(long, value_name = "TIME", value_parser = parse::start_time)]
+    pub start_time: Option<u64>,
 }
 
 /// The study's set, narrowed by the flags.
@@ -81,6 +89,9 @@ fn run_dir(out: &Path, run: &RunResult) -> PathBuf {
 
 /// Run `eompc reproduce`.
 pub fn run(args: Args) -> Result<(), CliError> {
+    let start_time_ns = args
+        .start_time
+        .unwrap_or_else(sim::record::clock::wall_clock_ns);
     let jobs = parse::jobs(args.jobs)?;
     // Everything that can fail on input is checked before the runs start.
     let params = vehicle_params(None)?;
@@ -111,7 +122,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         let dir = run_dir(&args.out, r);
         write_run(&dir, &r.log, &r.metrics, r.controller_config())?;
         if args.mcap {
-            write_run_mcap(&dir.join("run.mcap"), &r.log, &params)?;
+            write_run_bag(&dir.join(BAG_DIR), &r.log, &params, start_time_ns)?;
         }
     }
     let metrics: Vec<_> = runs.iter().map(|r| &r.metrics).collect();

@@ -9,7 +9,7 @@ use sim::experiment::{run_one, ControllerSpec, RunSpec};
 use sim::scenario::{ReferenceSpec, Scenario};
 
 use super::load::{controller_config, scenario_file, vehicle_params};
-use super::output::{json, progress_bar, write_result, write_run_mcap};
+use super::output::{json, progress_bar, write_result, write_run_bag};
 use super::parse::{self, SimController};
 use super::CliError;
 
@@ -82,9 +82,14 @@ pub struct Args {
     /// Show a progress bar (default: when standard error is a terminal).
     #[arg(long)]
     pub progress: bool,
-    /// Also record the run as MCAP (ROS 2 messages: opens in Foxglove and `ros2 bag`).
-    #[arg(long, value_name = "FILE")]
+    /// Also record the run as a ROS 2 bag: the folder DIR with `DIR_0.mcap` and
+    /// `metadata.yaml` (opens in `ros2 bag info/play` and Foxglove).
+    #[arg(long, value_name = "DIR")]
     pub mcap: Option<PathBuf>,
+    /// The bag time of the run's start: nanoseconds since the Unix epoch or an RFC 3339
+    /// date-time (2024-05-01T12:00:00Z) [default: the wall clock when the run starts].
+    #[arg(long, value_name = "TIME", value_parser = parse::start_time)]
+    pub start_time: Option<u64>,
 }
 
 /// The run's world: the scenario file or the defaults of the policy, then the flags.
@@ -132,6 +137,9 @@ fn scenario(args: &Args) -> Result<Scenario, CliError> {
 
 /// Run `eompc simulate`.
 pub fn run(args: Args) -> Result<(), CliError> {
+    let start_time_ns = args
+        .start_time
+        .unwrap_or_else(sim::record::clock::wall_clock_ns);
     let params = vehicle_params(args.vehicle.as_deref())?;
     let controller = match args.controller {
         SimController::Idle => ControllerSpec::Idle,
@@ -157,7 +165,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         write_result(dir, &result)?;
     }
     if let Some(path) = &args.mcap {
-        write_run_mcap(path, &result.log, &params)?;
+        write_run_bag(path, &result.log, &params, start_time_ns)?;
     }
     if args.json {
         print!("{}", json(&result.metrics)?);
@@ -168,7 +176,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         println!("wrote {}/log.csv, run.toml and metrics.json", dir.display());
     }
     if let Some(path) = &args.mcap {
-        println!("wrote {}", path.display());
+        println!("wrote the bag {}", path.display());
     }
     Ok(())
 }

@@ -266,7 +266,7 @@ fn a_log_written_as_mcap_reads_back() {
     rows[4].status = Some(StepStatus::Failed);
     let dir = std::env::temp_dir().join(format!("eompc-log-mcap-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("run.mcap");
+    let path = dir.join("bag");
     let written = sim::record::write_log(
         &path,
         &hand_made_log(rows.clone()),
@@ -274,7 +274,7 @@ fn a_log_written_as_mcap_reads_back() {
     )
     .unwrap();
     assert_eq!(written, path);
-    let bytes = std::fs::read(&path).unwrap();
+    let bytes = std::fs::read(path.join("bag_0.mcap")).unwrap();
     let mut counts = std::collections::BTreeMap::<String, usize>::new();
     for m in mcap::MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();
@@ -301,6 +301,17 @@ fn a_log_written_as_mcap_reads_back() {
                 let a = Float64MultiArray::from_cdr(&m.data).unwrap();
                 assert_eq!(a.data, rows[k].command.to_vec());
             }
+            "/rexrov2/eompc/path" => {
+                let p = rosmsg::Path::from_cdr(&m.data).unwrap();
+                let x: Vec<f64> = p.poses.iter().map(|p| p.pose.position.x).collect();
+                let expected: Vec<f64> = rows.iter().map(|r| r.reference[0]).collect();
+                assert_eq!(x, expected, "one pose per row, the reference's");
+            }
+            "/rexrov2/eompc/tracking_error" => {
+                let a = Float64MultiArray::from_cdr(&m.data).unwrap();
+                assert_eq!(a.data[0], rows[k].position_error_m);
+                assert_eq!(a.data[3], rows[k].angular_velocity_error_radps);
+            }
             "/rexrov2/eompc/diagnostics" => {
                 assert_ne!(k, 3, "no diagnostics between control steps");
                 let d = DiagnosticArray::from_cdr(&m.data).unwrap();
@@ -319,5 +330,10 @@ fn a_log_written_as_mcap_reads_back() {
     assert_eq!(counts["/rexrov2/eompc/thrust"], 6);
     assert_eq!(counts["/rexrov2/thrusters/id_0/input"], 6);
     assert_eq!(counts["/rexrov2/eompc/diagnostics"], 5);
+    assert_eq!(counts["/rexrov2/eompc/cycle"], 5);
+    assert_eq!(counts["/tf"], 7);
+    assert_eq!(counts["/rexrov2/eompc/path"], 1);
+    assert_eq!(counts["/rexrov2/eompc/thruster_power"], 6);
+    assert_eq!(counts["/rexrov2/eompc/tracking_error"], 6);
     let _ = std::fs::remove_dir_all(&dir);
 }

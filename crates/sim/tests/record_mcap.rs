@@ -1,5 +1,6 @@
-//! The MCAP recorder, read back with the `mcap` crate: profile, channels, `ros2msg` schemas,
-//! CDR messages that decode to what was recorded, and no file left behind on failure.
+//! The bag recorder, read back with the `mcap` crate: profile, channels, `ros2msg` schemas,
+//! CDR messages that decode to what was recorded, `metadata.yaml` counting them, the start
+//! time on the bag's clock, and nothing under the final name unless complete.
 
 use rosmsg::{
     state_from_odometry, DiagnosticArray, Float64MultiArray, FloatStamped, Message, Odometry,
@@ -11,7 +12,12 @@ use std::path::PathBuf;
 fn temp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("eompc-mcap-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    dir.join("run.mcap")
+    dir.join("run")
+}
+
+/// The MCAP file of the bag folder `bag`.
+fn mcap_bytes(bag: &std::path::Path) -> Vec<u8> {
+    std::fs::read(bag.join("run_0.mcap")).unwrap()
 }
 
 fn state(t: f64) -> [f64; 12] {
@@ -58,9 +64,9 @@ fn recording_reads_back_as_ros2_mcap() {
     }
     let written = rec.finish().unwrap();
     assert_eq!(written, path);
-    assert!(!path.with_file_name("run.mcap.partial").exists());
+    assert!(!path.with_file_name("run.partial").exists());
 
-    let bytes = std::fs::read(&path).unwrap();
+    let bytes = mcap_bytes(&path);
     let summary = mcap::Summary::read(&bytes)
         .unwrap()
         .expect("a summary section");
@@ -71,14 +77,16 @@ fn recording_reads_back_as_ros2_mcap() {
             let s = c.schema.as_ref().expect("schema");
             assert_eq!(c.message_encoding, "cdr");
             assert_eq!(s.encoding, "ros2msg");
-            assert!(c.metadata["offered_qos_profiles"].contains("reliability: 1"));
+            assert!(c.metadata["offered_qos_profiles"].contains("reliability: reliable"));
             (
                 c.topic.clone(),
                 (s.name.clone(), String::from_utf8(s.data.to_vec()).unwrap()),
             )
         })
         .collect();
-    assert_eq!(topics.len(), 10);
+    assert_eq!(topics.len(), 15);
+    assert_eq!(topics["/tf"].0, "tf2_msgs/msg/TFMessage");
+    assert_eq!(topics["/rexrov2/eompc/path"].0, "nav_msgs/msg/Path");
     assert_eq!(topics["/rexrov2/pose_gt"].0, "nav_msgs/msg/Odometry");
     assert_eq!(topics["/rexrov2/pose_gt"].1, Odometry::definition());
     assert_eq!(
@@ -145,21 +153,98 @@ fn recording_reads_back_as_ros2_mcap() {
             _ => {}
         }
     }
-    assert_eq!(counts.len(), 10);
+    // The ten the test recorded on, and the cycle's numbers beside each diagnostics message.
+    assert_eq!(counts.len(), 11);
     assert!(counts.values().all(|&n| n == 5), "{counts:?}");
+    let yaml = std::fs::read_to_string(path.join("metadata.yaml")).unwrap();
+    assert!(yaml.contains("  message_count: 55\n"), "{yaml}");
+    assert!(yaml.contains("        name: \"/tf\"\n"), "{yaml}");
+    assert!(
+        yaml.contains("    nanoseconds: 800000000\n"),
+        "0 to 0.8 s: {yaml}"
+    );
     let _ = std::fs::remove_dir_all(path.parent().unwrap());
 }
 
 #[test]
-fn dropping_the_recorder_finishes_the_file() {
+fn a_recorder_dropped_unfinished_keeps_a_readable_partial_bag() {
     let path = temp("drop");
     {
         let mut rec = McapRecorder::create(&path).unwrap();
         rec.record_thrust(1.0, &[0.0; 6]).unwrap();
         assert!(!path.exists(), "the final name appears only when finished");
     }
-    let bytes = std::fs::read(&path).unwrap();
+    assert!(
+        !path.exists(),
+        "an unfinished bag never gets the final name"
+    );
+    let partial = path.with_file_name("run.partial");
+    let bytes = mcap_bytes(&partial);
     assert_eq!(mcap::MessageStream::new(&bytes).unwrap().count(), 7);
+    let yaml = std::fs::read_to_string(partial.join("metadata.yaml")).unwrap();
+    assert!(yaml.contains("  message_count: 7\n"), "{yaml}");
+    let _ = std::fs::remove_dir_all(path.parent().unwrap());
+}
+
+#[test]
+fn the_start_time_offsets_log_times_and_stamps() {
+    let path = temp("start");
+    let start = 1_700_000_000_123_456_789;
+    let options = RecorderOptions {
+        start_time_ns: start,
+        ..Default::default()
+    };
+    let mut rec = McapRecorder::create_with(&path, options).unwrap();
+    rec.record_odometry(0.0, &state(0.0)).unwrap();
+    rec.record_odometry(2.5, &state(2.5)).unwrap();
+    rec.finish().unwrap();
+    let bytes = mcap_bytes(&path);
+    let times: Vec<(u64, i64)> = mcap::MessageStream::new(&bytes)
+        .unwrap()
+        .map(|m| {
+            let m = m.unwrap();
+            let odom = Odometry::from_cdr(&m.data).unwrap();
+            (m.log_time, odom.header.stamp.nanos())
+        })
+        .collect();
+    let end = start + 2_500_000_000;
+    assert_eq!(times, vec![(start, start as i64), (end, end as i64)]);
+    let yaml = std::fs::read_to_string(path.join("metadata.yaml")).unwrap();
+    assert!(yaml.contains(&format!("nanoseconds_since_epoch: {start}\n")));
+    assert!(yaml.contains("    nanoseconds: 2500000000\n"));
+    let _ = std::fs::remove_dir_all(path.parent().unwrap());
+}
+
+#[test]
+fn an_old_bag_is_replaced_and_anything_else_refused() {
+    let path = temp("replace");
+    for k in 0..2 {
+        let mut rec = McapRecorder::create(&path).unwrap();
+        for _ in 0..=k {
+            rec.record_odometry(0.0, &state(0.0)).unwrap();
+        }
+        rec.finish().unwrap();
+    }
+    let yaml = std::fs::read_to_string(path.join("metadata.yaml")).unwrap();
+    assert!(
+        yaml.contains("  message_count: 2\n"),
+        "the second bag: {yaml}"
+    );
+    let file = path.with_file_name("old.mcap");
+    std::fs::write(&file, b"not a bag").unwrap();
+    let err = McapRecorder::create(&file)
+        .err()
+        .expect("a file is not replaced");
+    assert!(matches!(err, RecordError::NotABag { .. }), "{err}");
+    let folder = path.with_file_name("notes");
+    std::fs::create_dir_all(&folder).unwrap();
+    std::fs::write(folder.join("keep.txt"), b"mine").unwrap();
+    let err = McapRecorder::create(&folder)
+        .err()
+        .expect("a folder of other files");
+    assert!(err.to_string().contains("without metadata.yaml"), "{err}");
+    assert!(folder.join("keep.txt").exists());
+    assert_eq!(std::fs::read(&file).unwrap(), b"not a bag");
     let _ = std::fs::remove_dir_all(path.parent().unwrap());
 }
 
@@ -176,9 +261,17 @@ fn bad_times_and_paths_are_errors() {
         Err(RecordError::BadTime { .. })
     ));
     drop(rec);
-    let missing = path.parent().unwrap().join("no/such/dir/run.mcap");
+    let missing = path.parent().unwrap().join("no/such/dir/run");
     let err = McapRecorder::create(&missing).err().expect("an error");
     assert!(err.to_string().contains("no/such/dir"), "{err}");
-    assert!(!missing.with_file_name("run.mcap.partial").exists());
+    assert!(!missing.with_file_name("run.partial").exists());
+    let late = RecorderOptions {
+        start_time_ns: u64::MAX,
+        ..Default::default()
+    };
+    let err = McapRecorder::create_with(&missing, late)
+        .err()
+        .expect("2038");
+    assert!(matches!(err, RecordError::BadStartTime { .. }), "{err}");
     let _ = std::fs::remove_dir_all(path.parent().unwrap());
 }
