@@ -4,7 +4,7 @@
 # is needed), the MCAP project's reader with its ROS 2 decoder, and `rosbags` (an independent
 # pure-Python rosbag2 reader, for the bag-folder test). Idempotent.
 #
-#   scripts/setup-python.sh && EOMPC_REQUIRE_INTEROP=1 cargo test --release --test node_interop --test node_mcap
+#   scripts/setup-python.sh && EOMPC_REQUIRE_INTEROP=1 cargo test --release --test node_interop --test node_mcap --test bag_rosbags
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON="${PYTHON:-python3}"

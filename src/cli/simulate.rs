@@ -140,6 +140,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let start_time_ns = args
         .start_time
         .unwrap_or_else(sim::record::clock::wall_clock_ns);
+    if let Some(path) = &args.mcap {
+        sim::record::check_replaceable(path).map_err(|e| CliError(format!("--mcap: {e}")))?;
+    }
     let params = vehicle_params(args.vehicle.as_deref())?;
     let controller = match args.controller {
         SimController::Idle => ControllerSpec::Idle,

@@ -75,8 +75,9 @@ impl BagFolder {
     }
 }
 
-/// Ok if nothing is at `path`, or an empty folder, or a bag folder (it has `metadata.yaml`).
-fn check_replaceable(path: &Path) -> Result<(), RecordError> {
+/// Ok if a bag can be written at `path`: nothing is there, or an empty folder, or a bag
+/// folder (it has `metadata.yaml`), which the new bag replaces. For checking before a run.
+pub fn check_replaceable(path: &Path) -> Result<(), RecordError> {
     if !path.exists() {
         return Ok(());
     }

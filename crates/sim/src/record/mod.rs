@@ -20,7 +20,7 @@ pub mod metadata;
 mod recorder;
 pub mod topics;
 
-pub use bag::METADATA_FILE;
+pub use bag::{check_replaceable, METADATA_FILE};
 pub use error::RecordError;
 pub use log::write_log;
 pub use recorder::McapRecorder;
