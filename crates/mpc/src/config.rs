@@ -273,11 +273,12 @@ impl ControllerConfig {
         if let Some(t) = value.as_table_mut() {
             t.remove("node");
         }
-        let cfg: ControllerConfig = value.try_into().map_err(|e: toml::de::Error| ConfigError {
-            source: source.into(),
-            field: None,
-            message: e.message().to_string(),
-        })?;
+        let cfg: ControllerConfig =
+            crate::toml_fields::from_value(value).map_err(|e| ConfigError {
+                source: source.into(),
+                field: e.field,
+                message: e.message,
+            })?;
         cfg.validate().map_err(|(field, message)| ConfigError {
             source: source.into(),
             field: Some(field),

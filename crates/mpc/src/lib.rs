@@ -16,6 +16,7 @@ pub mod mpc_solver;
 pub mod nlp;
 pub mod overrides;
 pub mod reference;
+pub mod toml_fields;
 pub mod variant;
 
 pub use case::{solve_case, CaseConfig, CaseResult, SolveCase};
