@@ -32,6 +32,17 @@ impl fmt::Display for TomlError {
 
 impl std::error::Error for TomlError {}
 
+impl TomlError {
+    /// The message with its line (`line 3: duplicate key`), for errors that show the field
+    /// apart.
+    pub fn message_at_line(&self) -> String {
+        match self.line {
+            Some(line) => format!("line {line}: {}", self.message),
+            None => self.message.clone(),
+        }
+    }
+}
+
 fn line_of(text: &str, error: &toml::de::Error) -> Option<usize> {
     let start = error.span()?.start.min(text.len());
     Some(text[..start].matches('\n').count() + 1)

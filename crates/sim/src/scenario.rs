@@ -185,8 +185,10 @@ impl Scenario {
 
     /// Parse and validate a scenario file's text; `source` names it in errors.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ScenarioError> {
-        let scenario: Scenario = toml::from_str(text)
-            .map_err(|e: toml::de::Error| bad(source, e.message().to_string()))?;
+        let scenario: Scenario = mpc::toml_fields::from_str(text).map_err(|e| match &e.field {
+            Some(field) => bad(field, format!("{source}: {}", e.message_at_line())),
+            None => bad(source, e.message_at_line()),
+        })?;
         scenario.validate()?;
         Ok(scenario)
     }

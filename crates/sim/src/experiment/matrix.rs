@@ -58,8 +58,8 @@ impl ScenarioSet {
             field,
             message,
         };
-        let set: ScenarioSet =
-            toml::from_str(text).map_err(|e: toml::de::Error| err(None, e.message().into()))?;
+        let set: ScenarioSet = mpc::toml_fields::from_str(text)
+            .map_err(|e| err(e.field.clone(), e.message_at_line()))?;
         set.scenario
             .validate()
             .map_err(|ScenarioError { field, message }| {

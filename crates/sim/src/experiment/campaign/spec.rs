@@ -332,8 +332,8 @@ impl CampaignSpec {
             field,
             message,
         };
-        let spec: CampaignSpec =
-            toml::from_str(text).map_err(|e: toml::de::Error| err(None, e.message().into()))?;
+        let spec: CampaignSpec = mpc::toml_fields::from_str(text)
+            .map_err(|e| err(e.field.clone(), e.message_at_line()))?;
         spec.validate()
             .map_err(|(field, message)| err(Some(field), message))?;
         Ok(spec)
