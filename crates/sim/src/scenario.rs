@@ -248,6 +248,11 @@ impl Scenario {
                 return Err(bad("delay", format!("must be ≥ 0 s, got {d}")));
             }
         }
+        if let Some(noise) = &self.plant.noise {
+            noise
+                .validate()
+                .map_err(|(field, message)| bad(&format!("plant.noise.{field}"), message))?;
+        }
         if !(self.idle_rate_hz.is_finite() && self.idle_rate_hz > 0.0) {
             return Err(bad(
                 "idle_rate_hz",

@@ -1,6 +1,7 @@
-//! Scenario, scenario-set and campaign files that do not parse, or whose values have the wrong
-//! type, are refused with the line or the field path (found by `crates/fuzzing`: these errors
-//! once said only "duplicate key" or "wanted string or table").
+//! Scenario, scenario-set and campaign files that do not parse, whose values have the wrong
+//! type, or that cannot be run are refused with the line or the field path (found by
+//! `crates/fuzzing`: these errors once said only "duplicate key" or "wanted string or
+//! table", and a NaN or negative noise σ was accepted).
 
 use sim::experiment::campaign::CampaignSpec;
 use sim::experiment::ScenarioSet;
@@ -41,4 +42,22 @@ fn a_wrong_type_gives_the_field_path() {
     .unwrap_err();
     assert_eq!(e.field, "plant.step_s", "{e}");
     assert!(e.to_string().contains("s.toml: line 3"), "{e}");
+}
+
+#[test]
+fn a_noise_sigma_must_be_finite_and_not_negative() {
+    let scenario = |sigma: &str| {
+        Scenario::from_toml_str(
+            &format!(
+                "reference = {{ preset = \"blue-endeavour\" }}\n[plant.noise]\nseed = 1\n\
+                 position = 0.01\nangle = {sigma}\nlinear_velocity = 0.0\nangular_velocity = 0.0\n"
+            ),
+            "s.toml",
+        )
+    };
+    assert!(scenario("0.001").is_ok());
+    for sigma in ["nan", "-0.01", "inf", "1e300"] {
+        let e = scenario(sigma).unwrap_err();
+        assert_eq!(e.field, "plant.noise.angle", "{sigma}: {e}");
+    }
 }

@@ -18,6 +18,16 @@ pub struct SensorNoise {
 }
 
 impl SensorNoise {
+    /// Check every standard deviation: finite, ≥ 0 and at most what the campaign spec allows
+    /// (100 m, 10 rad, 100 m/s, 100 rad/s); the error names the field.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        use crate::faults::check_range;
+        check_range("position", self.position, 0.0, 100.0)?;
+        check_range("angle", self.angle, 0.0, 10.0)?;
+        check_range("linear_velocity", self.linear_velocity, 0.0, 100.0)?;
+        check_range("angular_velocity", self.angular_velocity, 0.0, 100.0)
+    }
+
     /// The standard deviation of state component `i`.
     pub fn std_dev(&self, i: usize) -> f64 {
         match i {
