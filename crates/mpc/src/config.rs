@@ -201,6 +201,19 @@ pub struct FailureConfig {
     pub state_relax_cap: f64,
 }
 
+/// The key of this file that sets a [`crate::Formulation`] field, for errors.
+fn config_key(formulation_field: &str) -> String {
+    match formulation_field {
+        "prediction_horizon" => "horizon.prediction".into(),
+        "control_horizon" => "horizon.control".into(),
+        "substeps" => "horizon.substeps".into(),
+        "interval" => "rate_hz".into(),
+        "rate_reference" => "reference.rate_reference".into(),
+        f @ ("q" | "r" | "gamma1" | "gamma2" | "gamma3") => format!("weights.{f}"),
+        f => format!("constraints.{f}"),
+    }
+}
+
 /// A configuration problem: which file, which field, what is wrong.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConfigError {
@@ -265,7 +278,14 @@ impl ControllerConfig {
                 message,
             })?;
         }
-        Self::from_value(value, source)
+        Self::from_value(value, source).map_err(|mut e| {
+            // Say which override set the refused field, as the user typed it.
+            let key = |o: &String| o.split_once('=').map(|(k, _)| k.trim().to_string());
+            if let Some(o) = overrides.iter().rev().find(|o| key(o) == e.field) {
+                e.message.push_str(&format!(" (set by `{o}`)"));
+            }
+            e
+        })
     }
 
     fn from_value(mut value: toml::Value, source: &str) -> Result<Self, ConfigError> {
@@ -360,7 +380,7 @@ impl ControllerConfig {
         }
         self.formulation()
             .validate()
-            .map_err(|e| (format!("formulation.{}", e.field), e.message))?;
+            .map_err(|e| (config_key(e.field), e.message))?;
         Ok(())
     }
 

@@ -24,3 +24,27 @@ fn a_wrong_type_names_the_field_path() {
     let e = error_of(&["solver.tol=\"small\""]);
     assert!(e.contains("`solver.tol`"), "{e}");
 }
+
+#[test]
+fn an_override_error_names_the_key_typed() {
+    // It named the internal `formulation.control_horizon`.
+    let e = error_of(&["horizon.control=99"]);
+    assert!(
+        e.contains("`horizon.control`") && e.contains("(set by `horizon.control=99`)"),
+        "{e}"
+    );
+    assert!(!e.contains("formulation"), "{e}");
+    for (o, key) in [
+        ("horizon.prediction=0", "`horizon.prediction`"),
+        ("horizon.substeps=0", "`horizon.substeps`"),
+        ("weights.gamma1=-1", "`weights.gamma1`"),
+        ("constraints.power_min=600", "`constraints.power_max`"),
+        (
+            "constraints.position_bound=0",
+            "`constraints.position_bound`",
+        ),
+    ] {
+        let e = error_of(&[o]);
+        assert!(e.contains(key), "{o}: {e}");
+    }
+}

@@ -56,7 +56,7 @@ fn overrides_apply_and_bad_values_name_their_field() {
     for (o, field) in [
         ("solver.tol=-1", "solver.tol"),
         ("rate_hz=0", "rate_hz"),
-        ("horizon.control=20", "control_horizon"),
+        ("horizon.control=20", "horizon.control"),
         ("constraints.thrust_bound=2000", "constraints.thrust_bound"),
         ("failure.relax_factor=0.9", "failure.relax_factor"),
         ("solver.stage_threads=3", "solver.stage_threads"),
