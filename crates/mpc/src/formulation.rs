@@ -66,6 +66,11 @@ pub struct Formulation {
     pub rate_reference: RateReference,
 }
 
+/// The most shooting intervals of a horizon, and of RK4 substeps per interval: the solver's
+/// memory grows with the horizon and its work with both, so absurd values are refused rather
+/// than allocated (the study uses 15 and 4).
+pub const MAX_STAGES: usize = 1000;
+
 /// An invalid formulation value.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FormulationError {
@@ -123,8 +128,14 @@ impl Formulation {
     /// Check every value.
     pub fn validate(&self) -> Result<(), FormulationError> {
         let err = |field, message: String| Err(FormulationError { field, message });
-        if self.prediction_horizon == 0 {
-            return err("prediction_horizon", "must be at least 1".into());
+        if !(1..=MAX_STAGES).contains(&self.prediction_horizon) {
+            return err(
+                "prediction_horizon",
+                format!(
+                    "must be in 1..={MAX_STAGES}, got {}",
+                    self.prediction_horizon
+                ),
+            );
         }
         if self.control_horizon == 0 || self.control_horizon > self.prediction_horizon {
             return err(
@@ -141,8 +152,11 @@ impl Formulation {
                 format!("must be a positive time in seconds, got {}", self.interval),
             );
         }
-        if self.substeps == 0 {
-            return err("substeps", "must be at least 1".into());
+        if !(1..=MAX_STAGES).contains(&self.substeps) {
+            return err(
+                "substeps",
+                format!("must be in 1..={MAX_STAGES}, got {}", self.substeps),
+            );
         }
         for (field, vals) in [("q", &self.q[..]), ("r", &self.r[..])] {
             if let Some(v) = vals.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {

@@ -48,3 +48,19 @@ fn an_override_error_names_the_key_typed() {
         assert!(e.contains(key), "{o}: {e}");
     }
 }
+
+#[test]
+fn the_horizons_are_capped() {
+    let e = error_of(&["horizon.prediction=1001", "horizon.control=5"]);
+    assert!(
+        e.contains("`horizon.prediction`") && e.contains("1..=1000"),
+        "{e}"
+    );
+    let e = error_of(&["horizon.substeps=100000"]);
+    assert!(
+        e.contains("`horizon.substeps`") && e.contains("1..=1000"),
+        "{e}"
+    );
+    let ok = vec!["horizon.prediction=1000".to_string()];
+    assert!(ControllerConfig::with_overrides(EO_MPC1, "c", &ok).is_ok());
+}
