@@ -201,6 +201,11 @@ pub struct FailureConfig {
     pub state_relax_cap: f64,
 }
 
+/// The slowest control rate a configuration may ask for (Hz): one interval of 10 s.
+pub const MIN_RATE_HZ: f64 = 0.1;
+/// The fastest (Hz): one interval of 1 ms.
+pub const MAX_RATE_HZ: f64 = 1000.0;
+
 /// The key of this file that sets a [`crate::Formulation`] field, for errors.
 fn config_key(formulation_field: &str) -> String {
     match formulation_field {
@@ -310,10 +315,13 @@ impl ControllerConfig {
     /// Check every value; the error names the field.
     pub fn validate(&self) -> Result<(), (String, String)> {
         let bad = |f: &str, m: String| Err((f.to_string(), m));
-        if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
+        if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&self.rate_hz) {
             return bad(
                 "rate_hz",
-                format!("must be a positive rate in Hz, got {}", self.rate_hz),
+                format!(
+                    "must be a rate in [{MIN_RATE_HZ}, {MAX_RATE_HZ}] Hz, got {}",
+                    self.rate_hz
+                ),
             );
         }
         if !(self.reference.lookahead_s.is_finite() && self.reference.lookahead_s >= 0.0) {

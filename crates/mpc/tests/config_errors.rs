@@ -50,6 +50,21 @@ fn an_override_error_names_the_key_typed() {
 }
 
 #[test]
+fn the_control_rate_is_bounded() {
+    for rate in ["1e-9", "0.09", "1000.5", "1e300", "inf", "nan"] {
+        let e = error_of(&[&format!("rate_hz={rate}")]);
+        assert!(
+            e.contains("`rate_hz`") && e.contains("[0.1, 1000]"),
+            "{rate}: {e}"
+        );
+    }
+    for rate in ["0.1", "1000"] {
+        let overrides = vec![format!("rate_hz={rate}")];
+        assert!(ControllerConfig::with_overrides(EO_MPC1, "c", &overrides).is_ok());
+    }
+}
+
+#[test]
 fn the_horizons_are_capped() {
     let e = error_of(&["horizon.prediction=1001", "horizon.control=5"]);
     assert!(
