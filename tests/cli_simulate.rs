@@ -181,6 +181,22 @@ fn an_absurd_duration_exits_2_naming_the_field() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// An idle run's row rate is bounded as a controller's (0.1–1000 Hz): `--log-rate 1e300`
+/// once asked for more rows than a Vec can hold and panicked (exit 101).
+#[test]
+fn an_absurd_log_rate_exits_2_naming_the_field() {
+    for rate in ["1e300", "1001", "0.01"] {
+        let args = ["simulate", "--controller", "idle", "--log-rate", rate];
+        let out = eompc(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{rate}: {err}");
+        assert!(
+            err.contains("idle_rate_hz") && err.contains("[0.1, 1000]"),
+            "{rate}: {err}"
+        );
+    }
+}
+
 #[test]
 fn bad_vehicle_file_exit_2_naming_file_and_field() {
     let dir = temp_dir("vehicle");

@@ -253,10 +253,15 @@ impl Scenario {
                 .validate()
                 .map_err(|(field, message)| bad(&format!("plant.noise.{field}"), message))?;
         }
-        if !(self.idle_rate_hz.is_finite() && self.idle_rate_hz > 0.0) {
+        // The controllers' bounds: a rate of 1e300 Hz made a row count no Vec can hold.
+        let (lo, hi) = (mpc::config::MIN_RATE_HZ, mpc::config::MAX_RATE_HZ);
+        if !(lo..=hi).contains(&self.idle_rate_hz) {
             return Err(bad(
                 "idle_rate_hz",
-                format!("must be a positive rate, got {}", self.idle_rate_hz),
+                format!(
+                    "must be a rate in [{lo}, {hi}] Hz, got {}",
+                    shown(self.idle_rate_hz)
+                ),
             ));
         }
         self.faults.validate()
