@@ -195,6 +195,24 @@ fn an_absurd_log_rate_exits_2_naming_the_field() {
             "{rate}: {err}"
         );
     }
+    // Within both bounds, but 10⁹ rows: refused before anything is allocated (it aborted,
+    // exit 134, when the whole log was reserved up front).
+    let args = [
+        "simulate",
+        "--controller",
+        "idle",
+        "--log-rate",
+        "1000",
+        "--duration",
+        "1e6",
+    ];
+    let out = eompc(&args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("duration_s") && err.contains("control steps"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -13,4 +13,4 @@ pub(crate) use log_csv::write_atomically;
 pub use log_csv::{columns, failure_action_name, status_name, LogError, LOG_FILE, RUN_FILE};
 pub use metrics::{mean_absolute_error, quantile, Metrics};
 pub use policy::{Decision, Delay, Policy};
-pub use runner::{run, RunError, World};
+pub use runner::{run, RunError, World, MAX_STEPS};

@@ -33,6 +33,9 @@ impl fmt::Display for RunError {
 
 impl std::error::Error for RunError {}
 
+/// The most control steps (log rows) of one run: 10⁷, 23 days at 5 Hz, some 5 GB of log.
+pub const MAX_STEPS: usize = 10_000_000;
+
 fn scenario_error(field: &str, message: String) -> RunError {
     RunError::Scenario(ScenarioError {
         field: field.into(),
@@ -113,7 +116,18 @@ pub fn run(
             ));
         }
     }
-    let steps = (duration / dt).round().max(1.0) as usize;
+    let steps = (duration / dt).round().max(1.0);
+    if steps > MAX_STEPS as f64 {
+        return Err(scenario_error(
+            "duration_s",
+            format!(
+                "{duration} s at {} Hz is {steps:e} control steps, more than a run keeps \
+                 ({MAX_STEPS:e}); shorten the run or lower the rate",
+                1.0 / dt
+            ),
+        ));
+    }
+    let steps = steps as usize;
     let mut plant = Plant::new(
         &scenario.plant_params(params),
         scenario.plant_config(),
@@ -122,7 +136,8 @@ pub fn run(
     .map_err(RunError::Plant)?;
     let mut sensor = Sensor::new(scenario.faults.sensor.as_ref());
     let power = PowerModel::from_params(params);
-    let mut rows = Vec::with_capacity(steps);
+    // Reserved up to a day at 5 Hz; a longer log grows as it goes.
+    let mut rows = Vec::with_capacity(steps.min(1 << 19));
     let mut applied = [0.0; 6];
     for k in 0..steps {
         let t = k as f64 * dt;
