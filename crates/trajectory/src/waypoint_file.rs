@@ -46,7 +46,16 @@ impl WaypointSet {
     pub fn parse(text: &str, format: FileFormat, file: &str) -> Result<WaypointSet, WaypointError> {
         let syntax = |message: String| WaypointError::new(file, WaypointProblem::Syntax(message));
         let value: Value = match format {
-            FileFormat::Yaml => yaml_serde::from_str(text).map_err(|e| syntax(e.to_string()))?,
+            // The parser's place, where its message leaves it out; an error without one
+            // (several documents, say) concerns the whole file.
+            FileFormat::Yaml => yaml_serde::from_str(text).map_err(|e| {
+                let message = e.to_string();
+                syntax(match e.location() {
+                    _ if message.contains(" line ") => message,
+                    Some(at) => format!("line {}: {message}", at.line()),
+                    None => format!("the file as a whole: {message}"),
+                })
+            })?,
             FileFormat::Toml => {
                 toml::from_str(text).map_err(|e| syntax(describe_toml_error(text, &e)))?
             }

@@ -203,3 +203,14 @@ fn files_are_read_by_extension_and_errors_name_them() {
     assert_eq!(unknown.problem, WaypointProblem::Format);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A YAML error says where (found by `crates/fuzzing`: a control character gave no line).
+#[test]
+fn yaml_syntax_errors_give_a_line_or_say_the_whole_file() {
+    let e = yaml("inertial_frame_id: world\nwaypoints:\n- point: [1, 2, 3]\x07\n").unwrap_err();
+    assert!(e.to_string().contains("line "), "{e}");
+    let e = yaml("\u{86}inertial_frame_id: world\n").unwrap_err();
+    assert!(e.to_string().contains("line 1"), "{e}");
+    let e = yaml("a: 1\n---\nb: 2\n").unwrap_err();
+    assert!(e.to_string().contains("the file as a whole"), "{e}");
+}
