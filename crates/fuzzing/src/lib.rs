@@ -157,8 +157,11 @@ pub fn mutated_bytes(base: Vec<u8>) -> impl Strategy<Value = Vec<u8>> {
     ]
 }
 
-/// Whether an error message points somewhere a user can look: a line, or one of `fields`
-/// (the dotted keys a document has), or a quoted key.
+/// Whether an error message points somewhere a user can look: a line, one of `fields` (the
+/// dotted keys a document has), a quoted key, or the file as a whole.
 pub fn names_a_place(message: &str, fields: &[&str]) -> bool {
-    message.contains("line ") || message.contains('`') || fields.iter().any(|f| message.contains(f))
+    message.contains("line ")
+        || message.contains("the file as a whole")
+        || message.contains('`')
+        || fields.iter().any(|f| message.contains(f))
 }
