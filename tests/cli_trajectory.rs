@@ -179,3 +179,16 @@ fn out_writes_the_csv_and_both_figures_in_png_and_svg() {
     assert!(svg.contains("reconstructed trajectory"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The CSV's row rate is bounded as a controller's (0.1–1000 Hz): `--rate 1e300 --out`
+/// panicked with a capacity overflow (exit 101), found by `tests/fuzz_cli.rs`.
+#[test]
+fn an_absurd_csv_rate_exits_2() {
+    let dir = temp_dir("traj-rate");
+    for rate in ["1e300", "1001", "0.01", "-1"] {
+        let out = eompc(&["--rate", rate, "--out", dir.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{rate}: {}", stderr(&out));
+        assert!(stderr(&out).contains("[0.1, 1000] Hz"), "{}", stderr(&out));
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -80,9 +80,11 @@ fn source(args: &Args) -> Result<Source, CliError> {
 
 /// Run `eompc trajectory`.
 pub fn run(args: Args) -> Result<(), CliError> {
-    if !(args.rate.is_finite() && args.rate > 0.0) {
+    // A controller's bounds: --rate 1e300 asked for more rows than a Vec can hold.
+    let (lo, hi) = (mpc::config::MIN_RATE_HZ, mpc::config::MAX_RATE_HZ);
+    if !(lo..=hi).contains(&args.rate) {
         return Err(CliError(format!(
-            "--rate must be a positive number of Hz, got {}",
+            "--rate must be in [{lo}, {hi}] Hz, got {}",
             args.rate
         )));
     }
