@@ -215,6 +215,30 @@ fn an_absurd_log_rate_exits_2_naming_the_field() {
     );
 }
 
+/// The plant's integration step is bounded (10 µs to 0.1 s): `--step 1e-300` made a run of
+/// 10^299 plant steps and hung.
+#[test]
+fn an_absurd_plant_step_exits_2_naming_the_field() {
+    for step in ["1e-300", "1e-6", "0.5"] {
+        let args = [
+            "simulate",
+            "--controller",
+            "idle",
+            "--duration",
+            "0.4",
+            "--step",
+            step,
+        ];
+        let out = eompc(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{step}: {err}");
+        assert!(
+            err.contains("plant.step_s") && err.contains("[1e-5, 0.1]"),
+            "{err}"
+        );
+    }
+}
+
 #[test]
 fn bad_vehicle_file_exit_2_naming_file_and_field() {
     let dir = temp_dir("vehicle");

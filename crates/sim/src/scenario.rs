@@ -213,10 +213,11 @@ impl Scenario {
                 format!("must be finite, got {}", c.direction_deg),
             ));
         }
-        if !(self.plant.step_s.is_finite() && self.plant.step_s > 0.0) {
+        // 10 µs to 0.1 s: a step of 1e-300 s made a run of 10^299 plant steps (it hung).
+        if !(1e-5..=0.1).contains(&self.plant.step_s) {
             return Err(bad(
                 "plant.step_s",
-                format!("must be positive, got {}", self.plant.step_s),
+                format!("must be in [1e-5, 0.1] s, got {}", shown(self.plant.step_s)),
             ));
         }
         if let Some(d) = self.duration_s {
