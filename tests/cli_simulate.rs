@@ -181,6 +181,64 @@ fn an_absurd_duration_exits_2_naming_the_field() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// An idle run's row rate is bounded as a controller's (0.1–1000 Hz): `--log-rate 1e300`
+/// once asked for more rows than a Vec can hold and panicked (exit 101).
+#[test]
+fn an_absurd_log_rate_exits_2_naming_the_field() {
+    for rate in ["1e300", "1001", "0.01"] {
+        let args = ["simulate", "--controller", "idle", "--log-rate", rate];
+        let out = eompc(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{rate}: {err}");
+        assert!(
+            err.contains("idle_rate_hz") && err.contains("[0.1, 1000]"),
+            "{rate}: {err}"
+        );
+    }
+    // Within both bounds, but 10⁹ rows: refused before anything is allocated (it aborted,
+    // exit 134, when the whole log was reserved up front).
+    let args = [
+        "simulate",
+        "--controller",
+        "idle",
+        "--log-rate",
+        "1000",
+        "--duration",
+        "1e6",
+    ];
+    let out = eompc(&args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("duration_s") && err.contains("control steps"),
+        "{err}"
+    );
+}
+
+/// The plant's integration step is bounded (10 µs to 0.1 s): `--step 1e-300` made a run of
+/// 10^299 plant steps and hung.
+#[test]
+fn an_absurd_plant_step_exits_2_naming_the_field() {
+    for step in ["1e-300", "1e-6", "0.5"] {
+        let args = [
+            "simulate",
+            "--controller",
+            "idle",
+            "--duration",
+            "0.4",
+            "--step",
+            step,
+        ];
+        let out = eompc(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{step}: {err}");
+        assert!(
+            err.contains("plant.step_s") && err.contains("[1e-5, 0.1]"),
+            "{err}"
+        );
+    }
+}
+
 #[test]
 fn bad_vehicle_file_exit_2_naming_file_and_field() {
     let dir = temp_dir("vehicle");

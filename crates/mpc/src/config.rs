@@ -201,6 +201,24 @@ pub struct FailureConfig {
     pub state_relax_cap: f64,
 }
 
+/// The slowest control rate a configuration may ask for (Hz): one interval of 10 s.
+pub const MIN_RATE_HZ: f64 = 0.1;
+/// The fastest (Hz): one interval of 1 ms.
+pub const MAX_RATE_HZ: f64 = 1000.0;
+
+/// The key of this file that sets a [`crate::Formulation`] field, for errors.
+fn config_key(formulation_field: &str) -> String {
+    match formulation_field {
+        "prediction_horizon" => "horizon.prediction".into(),
+        "control_horizon" => "horizon.control".into(),
+        "substeps" => "horizon.substeps".into(),
+        "interval" => "rate_hz".into(),
+        "rate_reference" => "reference.rate_reference".into(),
+        f @ ("q" | "r" | "gamma1" | "gamma2" | "gamma3") => format!("weights.{f}"),
+        f => format!("constraints.{f}"),
+    }
+}
+
 /// A configuration problem: which file, which field, what is wrong.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConfigError {
@@ -265,7 +283,14 @@ impl ControllerConfig {
                 message,
             })?;
         }
-        Self::from_value(value, source)
+        Self::from_value(value, source).map_err(|mut e| {
+            // Say which override set the refused field, as the user typed it.
+            let key = |o: &String| o.split_once('=').map(|(k, _)| k.trim().to_string());
+            if let Some(o) = overrides.iter().rev().find(|o| key(o) == e.field) {
+                e.message.push_str(&format!(" (set by `{o}`)"));
+            }
+            e
+        })
     }
 
     fn from_value(mut value: toml::Value, source: &str) -> Result<Self, ConfigError> {
@@ -273,11 +298,12 @@ impl ControllerConfig {
         if let Some(t) = value.as_table_mut() {
             t.remove("node");
         }
-        let cfg: ControllerConfig = value.try_into().map_err(|e: toml::de::Error| ConfigError {
-            source: source.into(),
-            field: None,
-            message: e.message().to_string(),
-        })?;
+        let cfg: ControllerConfig =
+            crate::toml_fields::from_value(value).map_err(|e| ConfigError {
+                source: source.into(),
+                field: e.field,
+                message: e.message,
+            })?;
         cfg.validate().map_err(|(field, message)| ConfigError {
             source: source.into(),
             field: Some(field),
@@ -289,10 +315,13 @@ impl ControllerConfig {
     /// Check every value; the error names the field.
     pub fn validate(&self) -> Result<(), (String, String)> {
         let bad = |f: &str, m: String| Err((f.to_string(), m));
-        if !(self.rate_hz.is_finite() && self.rate_hz > 0.0) {
+        if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&self.rate_hz) {
             return bad(
                 "rate_hz",
-                format!("must be a positive rate in Hz, got {}", self.rate_hz),
+                format!(
+                    "must be a rate in [{MIN_RATE_HZ}, {MAX_RATE_HZ}] Hz, got {}",
+                    self.rate_hz
+                ),
             );
         }
         if !(self.reference.lookahead_s.is_finite() && self.reference.lookahead_s >= 0.0) {
@@ -359,7 +388,7 @@ impl ControllerConfig {
         }
         self.formulation()
             .validate()
-            .map_err(|e| (format!("formulation.{}", e.field), e.message))?;
+            .map_err(|e| (config_key(e.field), e.message))?;
         Ok(())
     }
 

@@ -108,9 +108,8 @@ impl PlanConfig {
             apply_override(&mut value, o)
                 .map_err(|(field, message)| error(&format!("override `{o}`"), field, message))?;
         }
-        let cfg: PlanConfig = value
-            .try_into()
-            .map_err(|e: toml::de::Error| error(source, None, e.message().to_string()))?;
+        let cfg: PlanConfig =
+            mpc::toml_fields::from_value(value).map_err(|e| error(source, e.field, e.message))?;
         cfg.validate()
             .map_err(|(field, message)| error(source, Some(field), message))?;
         Ok(cfg)

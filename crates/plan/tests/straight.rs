@@ -147,6 +147,7 @@ fn bad_limits_are_named() {
         ),
         ("cost.objective_scale=0", "cost.objective_scale"),
         ("grid.stage_s=nan", "grid.stage_s"),
+        ("solver.hessian=\"newton\"", "solver.hessian"),
     ] {
         let e = PlanConfig::with_overrides(plan::config::PLAN_TOML, "plan.toml", &[set.into()])
             .expect_err(set)

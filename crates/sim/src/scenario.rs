@@ -185,8 +185,10 @@ impl Scenario {
 
     /// Parse and validate a scenario file's text; `source` names it in errors.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ScenarioError> {
-        let scenario: Scenario = toml::from_str(text)
-            .map_err(|e: toml::de::Error| bad(source, e.message().to_string()))?;
+        let scenario: Scenario = mpc::toml_fields::from_str(text).map_err(|e| match &e.field {
+            Some(field) => bad(field, format!("{source}: {}", e.message_at_line())),
+            None => bad(source, e.message_at_line()),
+        })?;
         scenario.validate()?;
         Ok(scenario)
     }
@@ -211,10 +213,11 @@ impl Scenario {
                 format!("must be finite, got {}", c.direction_deg),
             ));
         }
-        if !(self.plant.step_s.is_finite() && self.plant.step_s > 0.0) {
+        // 10 µs to 0.1 s: a step of 1e-300 s made a run of 10^299 plant steps (it hung).
+        if !(1e-5..=0.1).contains(&self.plant.step_s) {
             return Err(bad(
                 "plant.step_s",
-                format!("must be positive, got {}", self.plant.step_s),
+                format!("must be in [1e-5, 0.1] s, got {}", shown(self.plant.step_s)),
             ));
         }
         if let Some(d) = self.duration_s {
@@ -246,10 +249,20 @@ impl Scenario {
                 return Err(bad("delay", format!("must be ≥ 0 s, got {d}")));
             }
         }
-        if !(self.idle_rate_hz.is_finite() && self.idle_rate_hz > 0.0) {
+        if let Some(noise) = &self.plant.noise {
+            noise
+                .validate()
+                .map_err(|(field, message)| bad(&format!("plant.noise.{field}"), message))?;
+        }
+        // The controllers' bounds: a rate of 1e300 Hz made a row count no Vec can hold.
+        let (lo, hi) = (mpc::config::MIN_RATE_HZ, mpc::config::MAX_RATE_HZ);
+        if !(lo..=hi).contains(&self.idle_rate_hz) {
             return Err(bad(
                 "idle_rate_hz",
-                format!("must be a positive rate, got {}", self.idle_rate_hz),
+                format!(
+                    "must be a rate in [{lo}, {hi}] Hz, got {}",
+                    shown(self.idle_rate_hz)
+                ),
             ));
         }
         self.faults.validate()

@@ -100,9 +100,8 @@ impl PathFollowerConfig {
                 message,
             })?;
         }
-        let cfg: PathFollowerConfig = value
-            .try_into()
-            .map_err(|e: toml::de::Error| error(None, e.message().to_string()))?;
+        let cfg: PathFollowerConfig =
+            crate::toml_fields::from_value(value).map_err(|e| error(e.field, e.message))?;
         cfg.validate().map_err(|(f, m)| error(Some(f), m))?;
         Ok(cfg)
     }

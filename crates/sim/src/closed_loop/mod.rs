@@ -15,4 +15,4 @@ pub use log_csv::{columns, failure_action_name, status_name, LogError, LOG_FILE,
 pub use metrics::{mean_absolute_error, quantile, Metrics};
 pub use path_metrics::PathMetrics;
 pub use policy::{Decision, Delay, Policy};
-pub use runner::{run, RunError, World};
+pub use runner::{run, RunError, World, MAX_STEPS};
