@@ -14,6 +14,10 @@ use python::{python_with, root};
 const START_NS: u64 = 1_714_564_800_000_000_000;
 
 #[test]
+#[cfg_attr(
+    not(feature = "interop"),
+    ignore = "needs target/pyenv (scripts/setup-python.sh); scripts/test.sh runs it with --features interop"
+)]
 fn simulate_bag_reads_back_with_rosbags() {
     let Some(py) = python_with("bag_rosbags", &["rosbags.rosbag2", "rosbags.typesys"]) else {
         return;

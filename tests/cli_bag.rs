@@ -55,7 +55,9 @@ fn reproduce_writes_a_bag_per_run_on_one_clock() {
         .unwrap()
         .map(|e| e.unwrap().path().join("bag"))
         .collect();
-    assert_eq!(bags.len(), 2);
+    // the two study runs and EO-PF's of "Beyond the study"
+    assert_eq!(bags.len(), 3, "{bags:?}");
+    assert!(dir.join("runs/eo-pf-current-0.0/bag").is_dir());
     for bag in &bags {
         assert!(bag.join("bag_0.mcap").is_file(), "{}", bag.display());
         assert_eq!(starting_time(bag), 1_714_564_800_000_000_000);

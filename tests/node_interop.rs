@@ -81,6 +81,10 @@ fn state_of(v: &Value) -> [f64; 12] {
 }
 
 #[test]
+#[cfg_attr(
+    not(feature = "interop"),
+    ignore = "needs target/pyenv (scripts/setup-python.sh); scripts/test.sh runs it with --features interop"
+)]
 fn node_interoperates_with_cyclone_dds() {
     let Some(py) = python_with("node_interop", &["cyclonedds.domain"]) else {
         return;
