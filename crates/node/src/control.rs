@@ -24,6 +24,8 @@ pub struct ThrustCommand {
     pub system_power_w: f64,
     /// The controller's own check that `thrust` is finite and within its bounds.
     pub finite_and_bounded: bool,
+    /// Solves that reached their deadline (`solver.max_time_ms`) since the law started.
+    pub solver_deadlines_missed: u64,
 }
 
 /// A control law the node runs once per cycle: `mpc::Controller` behind an adapter, or
@@ -175,6 +177,7 @@ impl ControlLaw for StandIn {
             finite_and_bounded: thrust
                 .iter()
                 .all(|f| f.is_finite() && f.abs() <= self.gains.max_thrust),
+            solver_deadlines_missed: 0,
         }
     }
 
@@ -187,13 +190,18 @@ impl ControlLaw for StandIn {
 pub struct MpcLaw {
     controller: mpc::Controller,
     name: String,
+    deadlines_missed: u64,
 }
 
 impl MpcLaw {
     /// Wrap a controller.
     pub fn new(controller: mpc::Controller) -> Self {
         let name = controller.config().variant.name().to_string();
-        MpcLaw { controller, name }
+        MpcLaw {
+            controller,
+            name,
+            deadlines_missed: 0,
+        }
     }
 }
 
@@ -206,6 +214,7 @@ impl ControlLaw for MpcLaw {
     ) -> ThrustCommand {
         let c = self.controller.step(state, t, reference);
         let d = &c.diagnostics;
+        self.deadlines_missed += u64::from(d.deadline_missed);
         let status = match (d.status, d.solver_status) {
             (mpc::StepStatus::Solved, _) => "solved".to_string(),
             (mpc::StepStatus::DeadlineIterate, _) => "deadline-iterate".to_string(),
@@ -226,6 +235,7 @@ impl ControlLaw for MpcLaw {
                 .thrust
                 .iter()
                 .all(|f| f.is_finite() && f.abs() <= d.thrust_bound + 1e-9),
+            solver_deadlines_missed: self.deadlines_missed,
         }
     }
 

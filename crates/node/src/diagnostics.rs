@@ -107,6 +107,10 @@ pub fn cycle_status(report: &CycleReport<'_>) -> DiagnosticStatus {
     s.push("jitter_us", report.timing.jitter_us);
     s.push("latency_us", report.timing.latency_us);
     s.push("missed_deadlines", report.timing.missed_deadlines);
+    s.push(
+        "solver_deadlines_missed",
+        r.command.as_ref().map_or(0, |c| c.solver_deadlines_missed),
+    );
     let c = &report.inputs.counts;
     s.push("states_accepted", c.accepted);
     s.push("states_superseded", c.superseded);

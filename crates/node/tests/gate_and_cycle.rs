@@ -130,6 +130,7 @@ impl ControlLaw for Scripted {
             solve_time_us: 1.0,
             system_power_w: 0.0,
             finite_and_bounded: true,
+            solver_deadlines_missed: 0,
         }
     }
     fn name(&self) -> &str {
