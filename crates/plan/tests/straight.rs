@@ -164,3 +164,51 @@ fn too_many_stages_is_an_error_not_an_allocation() {
     let e = plan(&config, &m).expect_err("1e9 s").to_string();
     assert!(e.contains("stages"), "{e}");
 }
+
+/// The mid-path cruise speed of a plan of a straight level path without net buoyancy of
+/// `length` m in `budget` s, on stages of 1 s.
+fn cruise(length: f64, budget: f64) -> f64 {
+    let config = PlanConfig::with_overrides(
+        plan::config::PLAN_TOML,
+        "plan.toml",
+        &["grid.stage_s=1.0".into()],
+    )
+    .unwrap();
+    let n = (length / 0.05) as usize;
+    let positions: Vec<[f64; 3]> = (0..=n)
+        .map(|i| [length * i as f64 / n as f64, 0.0, -5.0])
+        .collect();
+    let geometry =
+        trajectory::PathGeometry::from_samples(&positions, &vec![0.0; n + 1], 0.05).unwrap();
+    let mut params = uuv::VehicleParams::rexrov2().unwrap();
+    params.hydrostatics.buoyancy = params.hydrostatics.weight;
+    let mission = Mission {
+        geometry,
+        params,
+        current_world: [0.0; 3],
+        time_budget_s: budget,
+    };
+    let out = plan(&config, &mission).unwrap();
+    assert!(out.solved.converged(), "{:?}", out.solved.info.status);
+    let v = middle_speeds(&out);
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+#[test]
+fn without_buoyancy_the_cruise_is_l_over_t_but_for_the_ramps() {
+    // The cruise is L/T but for what speeding up and slowing down cost: the distance the
+    // ramps lose against cruising all the time, v_c·T − L, is the same whatever the length
+    // (the same ramps), so the cruise tends to L/T as the path grows (measured: 10 % above
+    // L/T on 20 m in 100 s, 1.1 % above on 180 m in 900 s, ≈ 2 m lost both times).
+    let (short, long) = (cruise(20.0, 100.0), cruise(180.0, 900.0));
+    let (lost_short, lost_long) = (short * 100.0 - 20.0, long * 900.0 - 180.0);
+    assert!(
+        lost_short > 0.0 && lost_long > 0.0,
+        "{lost_short} {lost_long}"
+    );
+    assert!(
+        (lost_long / lost_short - 1.0).abs() < 0.05,
+        "ramps lose {lost_short} m and {lost_long} m"
+    );
+    println!("ramps lose {lost_short:.3} m and {lost_long:.3} m; cruise {short:.4}, {long:.4} m/s");
+}
