@@ -23,17 +23,18 @@ fn config() -> PathFollowerConfig {
     PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[]).unwrap()
 }
 
-fn path_file() -> std::path::PathBuf {
+/// The path as a file of its own for each test (`name`): the tests run in parallel.
+fn path_file(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("eompc-pf-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("l.yaml");
+    let file = dir.join(format!("{name}.yaml"));
     std::fs::write(&file, PATH).unwrap();
     file
 }
 
 #[test]
 fn eo_pf_covers_a_short_path_inside_the_limits() {
-    let mut scenario = Scenario::new(ReferenceSpec::Waypoints(path_file()));
+    let mut scenario = Scenario::new(ReferenceSpec::Waypoints(path_file("covers")));
     scenario.duration_s = Some(60.0);
     let spec = RunSpec {
         name: "eo-pf".into(),
@@ -60,7 +61,7 @@ fn eo_pf_covers_a_short_path_inside_the_limits() {
 
 #[test]
 fn a_non_finite_measurement_is_not_solved_on() {
-    let traj = sim::scenario::ReferenceSpec::Waypoints(path_file())
+    let traj = sim::scenario::ReferenceSpec::Waypoints(path_file("non-finite"))
         .load()
         .unwrap();
     let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
