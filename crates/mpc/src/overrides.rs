@@ -50,3 +50,28 @@ pub fn apply_override(doc: &mut toml::Value, spec: &str) -> Result<(), (Option<S
     }
     Ok(())
 }
+
+/// A configuration of type `T` from `text` (named `source` in errors): parsed, the `--set`
+/// `overrides` applied in order, deserialised (a wrong type names its field) and checked by
+/// `validate` (which names the field it refuses).
+pub fn load_with_overrides<T: serde::de::DeserializeOwned>(
+    text: &str,
+    source: &str,
+    overrides: &[String],
+    validate: impl Fn(&T) -> Result<(), (String, String)>,
+) -> Result<T, ConfigError> {
+    let error = |source: &str, field: Option<String>, message: String| ConfigError {
+        source: source.into(),
+        field,
+        message,
+    };
+    let mut value = parse_toml(text, source)?;
+    for o in overrides {
+        apply_override(&mut value, o)
+            .map_err(|(field, message)| error(&format!("override `{o}`"), field, message))?;
+    }
+    let cfg: T =
+        crate::toml_fields::from_value(value).map_err(|e| error(source, e.field, e.message))?;
+    validate(&cfg).map_err(|(field, message)| error(source, Some(field), message))?;
+    Ok(cfg)
+}

@@ -139,11 +139,7 @@ pub fn check_plan(
         if let Some(f) = plan.thrust.get(k) {
             c.max_thrust_n = f.iter().fold(c.max_thrust_n, |m, v| m.max(v.abs()));
             let h = plan.t[k + 1] - plan.t[k];
-            let next = if *current == [0.0; 3] {
-                uuv::interval(model, s, f, h, substeps)
-            } else {
-                uuv::rk4::generic::interval_in_current(model, s, f, h, substeps, current)
-            };
+            let next = uuv::rk4::interval_in_current(model, s, f, h, substeps, current);
             let defect = next
                 .iter()
                 .zip(&plan.states[k + 1])

@@ -3,7 +3,7 @@
 //! search and the solver. Validated with errors that name the field.
 
 use mpc::inspection::{InspectionLimits, PathCost};
-use mpc::overrides::{apply_override, parse_toml};
+use mpc::overrides::load_with_overrides;
 use mpc::ConfigError;
 use ocp::{HessianMode, Settings};
 use serde::{Deserialize, Serialize};
@@ -83,14 +83,6 @@ impl Default for PlanConfig {
     }
 }
 
-fn error(source: &str, field: Option<String>, message: String) -> ConfigError {
-    ConfigError {
-        source: source.into(),
-        field,
-        message,
-    }
-}
-
 impl PlanConfig {
     /// Parse and validate TOML.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ConfigError> {
@@ -103,16 +95,7 @@ impl PlanConfig {
         source: &str,
         overrides: &[String],
     ) -> Result<Self, ConfigError> {
-        let mut value = parse_toml(text, source)?;
-        for o in overrides {
-            apply_override(&mut value, o)
-                .map_err(|(field, message)| error(&format!("override `{o}`"), field, message))?;
-        }
-        let cfg: PlanConfig =
-            mpc::toml_fields::from_value(value).map_err(|e| error(source, e.field, e.message))?;
-        cfg.validate()
-            .map_err(|(field, message)| error(source, Some(field), message))?;
-        Ok(cfg)
+        load_with_overrides(text, source, overrides, PlanConfig::validate)
     }
 
     /// Check every value; the error names the field.

@@ -7,7 +7,7 @@ use ocp::{check_kkt, Iterate, KktReport, SolveInfo, Solver, Start};
 use uuv::power::{total_power, PowerModel, JOULES_PER_WH};
 use uuv::{NU, NX};
 
-use mpc::inspection::path_nlp::{PathNlp, SIGMA, THRUST};
+use mpc::inspection::path_nlp::{PathNlp, SIGMA};
 
 /// A solve at one duration.
 #[derive(Clone, Debug)]
@@ -117,6 +117,5 @@ pub fn resample(solver: &Solver, from_stages: usize, to_stages: usize, k: usize)
         let u = solver.input(i.min(from_stages - 1));
         z.extend_from_slice(u);
     }
-    debug_assert_eq!(THRUST, z.len().min(THRUST));
     z
 }

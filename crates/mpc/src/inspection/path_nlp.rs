@@ -350,35 +350,12 @@ impl OcpProblem for PathNlp {
         jac: Option<&mut [f64]>,
     ) -> Result<(), EvalError> {
         let (zeta, f) = Self::zeta_f(x, u);
+        let (model, h, n, c) = (&self.model, self.h, self.substeps, &self.current);
         match jac {
-            None => {
-                let xn = if self.has_current() {
-                    uuv::rk4::generic::interval_in_current(
-                        &self.model,
-                        &zeta,
-                        &f,
-                        self.h,
-                        self.substeps,
-                        &self.current,
-                    )
-                } else {
-                    uuv::interval(&self.model, &zeta, &f, self.h, self.substeps)
-                };
-                next[..NX].copy_from_slice(&xn);
-            }
+            None => next[..NX]
+                .copy_from_slice(&uuv::rk4::interval_in_current(model, &zeta, &f, h, n, c)),
             Some(jac) => {
-                let ij = if self.has_current() {
-                    uuv::rk4::generic::interval_jacobian_in_current(
-                        &self.model,
-                        &zeta,
-                        &f,
-                        self.h,
-                        self.substeps,
-                        &self.current,
-                    )
-                } else {
-                    uuv::interval_jacobian(&self.model, &zeta, &f, self.h, self.substeps)
-                };
+                let ij = uuv::rk4::interval_jacobian_in_current(model, &zeta, &f, h, n, c);
                 self.write_jacobian(&ij, next, jac);
             }
         }
@@ -419,19 +396,15 @@ impl OcpProblem for PathNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = Self::zeta_f(x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let h = if self.has_current() {
-            uuv::rk4::generic::interval_hessian_in_current(
-                &self.model,
-                &zeta,
-                &f,
-                self.h,
-                self.substeps,
-                &lambda,
-                &self.current,
-            )
-        } else {
-            uuv::interval_hessian(&self.model, &zeta, &f, self.h, self.substeps, &lambda)
-        };
+        let h = uuv::rk4::interval_hessian_in_current(
+            &self.model,
+            &zeta,
+            &f,
+            self.h,
+            self.substeps,
+            &lambda,
+            &self.current,
+        );
         add_interval_hessian(&h, hess);
         Ok(true)
     }

@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::ConfigError;
 use crate::inspection::{InspectionLimits, PathCost};
-use crate::overrides::{apply_override, parse_toml};
+use crate::overrides::load_with_overrides;
 
 /// The embedded default.
 pub const EO_PF_TOML: &str = include_str!("../../../../configs/controllers/eo-pf.toml");
@@ -87,23 +87,7 @@ impl PathFollowerConfig {
         source: &str,
         overrides: &[String],
     ) -> Result<Self, ConfigError> {
-        let error = |field: Option<String>, message: String| ConfigError {
-            source: source.into(),
-            field,
-            message,
-        };
-        let mut value = parse_toml(text, source)?;
-        for o in overrides {
-            apply_override(&mut value, o).map_err(|(field, message)| ConfigError {
-                source: format!("override `{o}`"),
-                field,
-                message,
-            })?;
-        }
-        let cfg: PathFollowerConfig =
-            crate::toml_fields::from_value(value).map_err(|e| error(e.field, e.message))?;
-        cfg.validate().map_err(|(f, m)| error(Some(f), m))?;
-        Ok(cfg)
+        load_with_overrides(text, source, overrides, PathFollowerConfig::validate)
     }
 
     /// Check every value; the error names the field.

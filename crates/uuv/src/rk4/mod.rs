@@ -164,3 +164,55 @@ pub fn interval_jacobian_hessian(
         ),
     }
 }
+
+/// [`interval`] in a constant world-frame current (m/s): the fast path when there is none,
+/// [`generic::interval_in_current`] otherwise.
+pub fn interval_in_current(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    current: &[f64; 3],
+) -> [f64; 12] {
+    if *current == [0.0; 3] {
+        interval(model, x, u, dt, substeps)
+    } else {
+        generic::interval_in_current(model, x, u, dt, substeps, current)
+    }
+}
+
+/// [`interval_jacobian`] in a constant world-frame current (m/s), dispatched as
+/// [`interval_in_current`].
+pub fn interval_jacobian_in_current(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    current: &[f64; 3],
+) -> IntervalJacobian {
+    if *current == [0.0; 3] {
+        interval_jacobian(model, x, u, dt, substeps)
+    } else {
+        generic::interval_jacobian_in_current(model, x, u, dt, substeps, current)
+    }
+}
+
+/// [`interval_hessian`] in a constant world-frame current (m/s), dispatched as
+/// [`interval_in_current`].
+pub fn interval_hessian_in_current(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    lambda: &[f64; 12],
+    current: &[f64; 3],
+) -> SMatrix<f64, 18, 18> {
+    if *current == [0.0; 3] {
+        interval_hessian(model, x, u, dt, substeps, lambda)
+    } else {
+        generic::interval_hessian_in_current(model, x, u, dt, substeps, lambda, current)
+    }
+}
