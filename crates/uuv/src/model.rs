@@ -261,23 +261,56 @@ impl Model {
     ) -> [S; 12] {
         let att = Attitude::new(&[zeta[3], zeta[4], zeta[5]]);
         let rot = att.rotation();
-        let v = [zeta[6], zeta[7], zeta[8]];
-        let omega = [zeta[9], zeta[10], zeta[11]];
-        let nu = [zeta[6], zeta[7], zeta[8], zeta[9], zeta[10], zeta[11]];
-        let position_rate = rotate(&rot, &v); // Eq. 13, R_bᴵ v
-        let angle_rate = att.euler_rates(&omega); // Eq. 13, T ω
-
-        let mut wrench = self.restoring(&att, submerged); // Eq. 8, acting on the vehicle
-        let current = *current_world != [0.0; 3];
-        let current_body: [S; 3] = if current {
+        let current_body = (*current_world != [0.0; 3]).then(|| {
             let c = current_world;
             build(
                 #[inline(always)]
                 |i| rot[0][i] * c[0] + rot[1][i] * c[1] + rot[2][i] * c[2],
             )
-        } else {
-            [S::zero(); 3]
-        };
+        });
+        self.unforced_with_current(zeta, &att, &rot, current_body, submerged)
+    }
+
+    /// ζ̇ = h(ζ, f_T, v_c) with the world-frame current itself a variable (so its derivatives
+    /// can be taken, as the estimator's Jacobian needs), fully submerged.
+    pub fn state_derivative_in_variable_current<S: Real>(
+        &self,
+        zeta: &[S; 12],
+        thrust: &[S; 6],
+        current_world: &[S; 3],
+    ) -> [S; 12] {
+        let att = Attitude::new(&[zeta[3], zeta[4], zeta[5]]);
+        let rot = att.rotation();
+        let c = current_world;
+        let current_body = build(|i| rot[0][i] * c[0] + rot[1][i] * c[1] + rot[2][i] * c[2]);
+        let mut xdot = self.unforced_with_current(zeta, &att, &rot, Some(current_body), 1.0);
+        let acc = mat6_vec(&self.thrust_acceleration, thrust);
+        for i in 0..6 {
+            xdot[6 + i] += acc[i];
+        }
+        xdot
+    }
+
+    /// h(ζ, 0) given the attitude, its rotation R_bᴵ and the current in the body frame
+    /// R_Iᵇ v_c (none: still water).
+    #[inline(always)]
+    fn unforced_with_current<S: Real>(
+        &self,
+        zeta: &[S; 12],
+        att: &Attitude<S>,
+        rot: &[[S; 3]; 3],
+        current_body: Option<[S; 3]>,
+        submerged: f64,
+    ) -> [S; 12] {
+        let v = [zeta[6], zeta[7], zeta[8]];
+        let omega = [zeta[9], zeta[10], zeta[11]];
+        let nu = [zeta[6], zeta[7], zeta[8], zeta[9], zeta[10], zeta[11]];
+        let position_rate = rotate(rot, &v); // Eq. 13, R_bᴵ v
+        let angle_rate = att.euler_rates(&omega); // Eq. 13, T ω
+
+        let mut wrench = self.restoring(att, submerged); // Eq. 8, acting on the vehicle
+        let current = current_body.is_some();
+        let current_body = current_body.unwrap_or([S::zero(); 3]);
         let nu_r = if current {
             [
                 v[0] - current_body[0],
