@@ -53,7 +53,7 @@ impl Dof {
 
 /// Standard deviations of the process noise, per √s (a random walk for the disturbances).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct ProcessNoise {
     /// Position (m/√s).
     pub position: f64,
@@ -73,7 +73,7 @@ pub struct ProcessNoise {
 
 /// Standard deviations of the measured state (what USBL/INS/DVL deliver).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct MeasurementNoise {
     /// Position (m).
     pub position: f64,
@@ -88,7 +88,7 @@ pub struct MeasurementNoise {
 /// Standard deviations of the disturbances at the start (the state starts at its first
 /// measurement with the measurement's).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct InitialUncertainty {
     /// Current (m/s).
     pub current: f64,
@@ -100,7 +100,7 @@ pub struct InitialUncertainty {
 
 /// The estimator of a controller.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct EstimatorConfig {
     /// Off: the controller plans from the measurement in still water (the study).
     pub enabled: bool,
@@ -110,6 +110,10 @@ pub struct EstimatorConfig {
     pub bias: Vec<Dof>,
     /// Plan from the filtered state instead of the raw measurement.
     pub filtered_state: bool,
+    /// Offset-free target: the thrust cost penalises f_T − f_s, f_s the thrust that holds the
+    /// target in the estimated sea, instead of f_T (whose pull toward zero thrust leaves a
+    /// steady offset against any steady force, the buoyancy as well as a current).
+    pub input_target: bool,
     /// RK4 substeps of the filter's prediction over one control period.
     pub substeps: usize,
     /// Process noise.
@@ -118,6 +122,42 @@ pub struct EstimatorConfig {
     pub measurement: MeasurementNoise,
     /// Initial uncertainty of the disturbances.
     pub initial: InitialUncertainty,
+}
+
+impl Default for ProcessNoise {
+    fn default() -> Self {
+        ProcessNoise {
+            position: 0.002,
+            angle: 0.001,
+            linear_velocity: 0.01,
+            angular_velocity: 0.005,
+            current: 0.003,
+            force: 10.0,
+            moment: 5.0,
+        }
+    }
+}
+
+impl Default for MeasurementNoise {
+    /// What a USBL-aided INS and a DVL give at a pen: 2 cm, 0.2°, 1 cm/s, 0.1°/s.
+    fn default() -> Self {
+        MeasurementNoise {
+            position: 0.02,
+            angle: 0.0035,
+            linear_velocity: 0.01,
+            angular_velocity: 0.002,
+        }
+    }
+}
+
+impl Default for InitialUncertainty {
+    fn default() -> Self {
+        InitialUncertainty {
+            current: 0.5,
+            force: 300.0,
+            moment: 100.0,
+        }
+    }
 }
 
 impl Default for EstimatorConfig {
@@ -129,27 +169,11 @@ impl Default for EstimatorConfig {
             current: CurrentComponents::Horizontal,
             bias: vec![Dof::Heave, Dof::Roll, Dof::Pitch, Dof::Yaw],
             filtered_state: true,
+            input_target: true,
             substeps: 2,
-            process: ProcessNoise {
-                position: 0.002,
-                angle: 0.001,
-                linear_velocity: 0.01,
-                angular_velocity: 0.005,
-                current: 0.01,
-                force: 10.0,
-                moment: 5.0,
-            },
-            measurement: MeasurementNoise {
-                position: 0.02,
-                angle: 0.0035,
-                linear_velocity: 0.01,
-                angular_velocity: 0.002,
-            },
-            initial: InitialUncertainty {
-                current: 0.5,
-                force: 300.0,
-                moment: 100.0,
-            },
+            process: ProcessNoise::default(),
+            measurement: MeasurementNoise::default(),
+            initial: InitialUncertainty::default(),
         }
     }
 }

@@ -39,11 +39,23 @@ impl EquivalentThrust {
         let zeta = &estimate.state;
         let still = model.state_derivative(zeta, &[0.0; NU], &[0.0; 3]);
         let moving = model.state_derivative(zeta, &[0.0; NU], &estimate.current_world);
+        self.thrust_for(|i| moving[6 + i] - still[6 + i], estimate)
+    }
+
+    /// The thrust that keeps the model at `target` (its twist held, ν̇ = 0) in the estimated
+    /// sea: f_s = −(M⁻¹B_T)⁻¹ (h(ζ_d, 0; v̂_c) + M⁻¹b̂)_ν — the steady input of offset-free
+    /// MPC's target calculation (Pannocchia & Bemporad), zero if not finite.
+    pub fn holding(&self, model: &Model, estimate: &Estimate, target: &[f64; NX]) -> [f64; NU] {
+        let h = model.state_derivative(target, &[0.0; NU], &estimate.current_world);
+        self.thrust_for(|i| h[6 + i], estimate).map(|f| -f)
+    }
+
+    /// (M⁻¹B_T)⁻¹ (a + M⁻¹b̂) for the acceleration a(i), zero if not finite.
+    fn thrust_for(&self, acceleration: impl Fn(usize) -> f64, estimate: &Estimate) -> [f64; NU] {
         let bias_acc = self.mass_inverse * nalgebra::Vector6::from(estimate.bias);
-        let acc = nalgebra::Vector6::from_fn(|i, _| moving[6 + i] - still[6 + i] + bias_acc[i]);
-        let f = self.inverse_thrust_acceleration * acc;
-        let f: [f64; NU] = f.into();
-        if f.iter().all(|v| v.is_finite()) && zeta.len() == NX {
+        let acc = nalgebra::Vector6::from_fn(|i, _| acceleration(i) + bias_acc[i]);
+        let f: [f64; NU] = (self.inverse_thrust_acceleration * acc).into();
+        if f.iter().all(|v| v.is_finite()) {
             f
         } else {
             [0.0; NU]

@@ -52,6 +52,10 @@ pub struct ControllerConfig {
     pub solver: SolverConfig,
     /// Algorithm 5: what happens when a solve fails.
     pub failure: FailureConfig,
+    /// The current and disturbance estimator (off unless enabled: the study plans in still
+    /// water from the measurement).
+    #[serde(default)]
+    pub estimator: estimate::EstimatorConfig,
 }
 
 /// Horizons and integration.
@@ -315,6 +319,7 @@ impl ControllerConfig {
     /// Check every value; the error names the field.
     pub fn validate(&self) -> Result<(), (String, String)> {
         let bad = |f: &str, m: String| Err((f.to_string(), m));
+        self.estimator.validate()?;
         if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&self.rate_hz) {
             return bad(
                 "rate_hz",

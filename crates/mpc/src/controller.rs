@@ -10,6 +10,7 @@ use uuv::{Model, VehicleParams};
 use crate::config::{ControllerConfig, Fallback};
 use crate::mpc_solver::{MpcError, MpcSolver, WarmStart};
 use crate::reference::{ReferenceSampler, ReferenceSource, Target};
+use crate::sea::Sea;
 use uuv::{NU, NX};
 
 /// Where the command of a step came from.
@@ -86,6 +87,8 @@ pub struct Diagnostics {
     pub deadline_missed: bool,
     /// What Algorithm 5 did after this step's failed solve (none without one).
     pub failure_action: Option<FailureAction>,
+    /// The estimator's world-frame current (m/s; NaN without an estimator).
+    pub current_estimate_mps: [f64; 3],
 }
 
 /// What a step returns.
@@ -116,6 +119,8 @@ pub struct Controller {
     plan_age: Option<usize>,
     last_command: [f64; NU],
     solved_once: bool,
+    /// The estimator, if the configuration enables it.
+    sea: Option<Sea>,
 }
 
 impl Controller {
@@ -125,6 +130,7 @@ impl Controller {
             .validate()
             .map_err(|(field, message)| MpcError::Config(field, message))?;
         let model = Model::controller(params).map_err(|e| MpcError::Vehicle(e.to_string()))?;
+        let sea = Sea::new(&config.estimator, &model)?;
         let mpc = MpcSolver::new(model, config.formulation(), config.settings())?;
         let np = config.horizon.prediction;
         Ok(Controller {
@@ -138,6 +144,7 @@ impl Controller {
             plan_age: None,
             last_command: [0.0; NU],
             solved_once: false,
+            sea,
             mpc,
             sampler: ReferenceSampler::new(&config),
             config,
@@ -174,21 +181,46 @@ impl Controller {
         self.plan_age = None;
         self.last_command = [0.0; NU];
         self.solved_once = false;
+        if let Some(sea) = &mut self.sea {
+            sea.reset();
+        }
     }
 
-    /// One control step at `t` (s since the reference started): the reference sampled as the
-    /// configuration says (t + lookahead; one target, or one per shooting node), then
-    /// [`Controller::step_to`]. The simulator's closed loop and the ROS 2 node both call this.
+    /// One control step at `t` (s since the reference started): with an estimator, the
+    /// measurement filtered and the estimated disturbance put into the model's prediction;
+    /// the reference sampled as the configuration says (t + lookahead; one target, or one
+    /// per shooting node); then [`Controller::step_to`]. The simulator's closed loop and the
+    /// ROS 2 node both call this.
     pub fn step(
         &mut self,
         measured: &[f64; NX],
         t: f64,
         reference: &dyn ReferenceSource,
     ) -> Command {
+        let last = self.last_command;
+        let observation = self.sea.as_mut().map(|s| s.observe(measured, t, &last));
+        let state = observation.map_or(*measured, |o| o.state);
+        if observation.is_some() {
+            let disturbance = observation.map(|o| o.disturbance_thrust);
+            self.mpc.nlp_mut().set_disturbance_thrust(disturbance);
+        }
         let mut sampler = std::mem::replace(&mut self.sampler, ReferenceSampler::EMPTY);
-        let command = self.step_to(measured, sampler.sample(reference, t, measured[5]));
+        let target = sampler.sample(reference, t, state[5]);
+        if let Some(sea) = &self.sea {
+            let holding = sea.holding_thrust(&target.first());
+            self.mpc.nlp_mut().set_thrust_target(holding);
+        }
+        let mut command = self.step_to(&state, target);
         self.sampler = sampler;
+        if let Some(o) = observation {
+            command.diagnostics.current_estimate_mps = o.estimate.current_world;
+        }
         command
+    }
+
+    /// The estimator's latest estimate (none without an estimator, or before a step).
+    pub fn estimate(&self) -> Option<estimate::Estimate> {
+        self.sea.as_ref().and_then(|s| s.latest())
     }
 
     /// One control step to an explicit target (as the IPOPT fixtures and the solver bench pose
@@ -285,6 +317,7 @@ impl Controller {
                 max_iter,
                 deadline_missed,
                 failure_action: None,
+                current_estimate_mps: [f64::NAN; 3],
             },
         }
     }
@@ -379,6 +412,7 @@ impl Controller {
                 max_iter: self.max_iter,
                 deadline_missed: false,
                 failure_action: None,
+                current_estimate_mps: [f64::NAN; 3],
             },
         }
     }

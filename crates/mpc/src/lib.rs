@@ -17,6 +17,7 @@ pub mod nlp;
 pub mod overrides;
 pub mod path_follower;
 pub mod reference;
+pub mod sea;
 pub mod toml_fields;
 pub mod variant;
 

@@ -55,3 +55,41 @@ impl Default for OceanCurrent {
         Self::NONE
     }
 }
+
+/// A current that turns at a constant rate: its direction goes from the scenario's to the
+/// scenario's + `by_deg` between `start_s` and `start_s + duration_s`, the speed unchanged.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurrentTurn {
+    /// When the turn starts (s).
+    pub start_s: f64,
+    /// How long it takes (s).
+    pub duration_s: f64,
+    /// By how much the direction turns (degrees, positive from +x toward +y).
+    pub by_deg: f64,
+}
+
+impl CurrentTurn {
+    /// Start ≥ 0, duration > 0, turn within ±360°; the error names the field.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        let check = |f: &str, v: f64, ok: bool| {
+            if v.is_finite() && ok {
+                Ok(())
+            } else {
+                Err((f.to_string(), format!("out of range: {v}")))
+            }
+        };
+        check("start_s", self.start_s, self.start_s >= 0.0)?;
+        check("duration_s", self.duration_s, self.duration_s > 0.0)?;
+        check("by_deg", self.by_deg, self.by_deg.abs() <= 360.0)
+    }
+
+    /// `base` turned as far as it has at `t` (s).
+    pub fn at(&self, base: &OceanCurrent, t: f64) -> OceanCurrent {
+        let done = ((t - self.start_s) / self.duration_s).clamp(0.0, 1.0);
+        OceanCurrent {
+            horizontal_angle: base.horizontal_angle + done * self.by_deg.to_radians(),
+            ..*base
+        }
+    }
+}

@@ -8,7 +8,7 @@ pub mod buoyancy;
 pub mod noise;
 pub mod thrusters;
 
-use crate::current::OceanCurrent;
+use crate::current::{CurrentTurn, OceanCurrent};
 use crate::faults::{CurrentProcess, CurrentVariation, StuckThruster};
 use core::fmt;
 use noise::{NoiseSource, SensorNoise};
@@ -35,6 +35,8 @@ pub struct PlantConfig {
     pub noise: Option<SensorNoise>,
     /// The current varies about `current`; `None` = steady.
     pub current_variation: Option<CurrentVariation>,
+    /// The current's direction turns during the run; `None` = steady.
+    pub current_turn: Option<CurrentTurn>,
     /// A thruster stuck from some time on; `None` = all work.
     pub stuck_thruster: Option<StuckThruster>,
 }
@@ -49,6 +51,7 @@ impl Default for PlantConfig {
             partial_submersion: true,
             noise: None,
             current_variation: None,
+            current_turn: None,
             stuck_thruster: None,
         }
     }
@@ -237,6 +240,8 @@ impl Plant {
         self.time += h;
         if let Some(process) = &mut self.current_process {
             self.current_world = process.advance(h);
+        } else if let Some(turn) = &self.config.current_turn {
+            self.current_world = turn.at(&self.config.current, self.time).velocity_world();
         }
         Ok(flags)
     }

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use trajectory::Trajectory;
 
 use crate::closed_loop::Delay;
-use crate::current::OceanCurrent;
+use crate::current::{CurrentTurn, OceanCurrent};
 use crate::faults::Faults;
 use crate::plant::noise::SensorNoise;
 use crate::plant::PlantConfig;
@@ -83,6 +83,9 @@ pub struct CurrentSpec {
     /// Direction it flows toward (degrees from +x toward +y; 90 is the study's +y).
     #[serde(default = "default_direction")]
     pub direction_deg: f64,
+    /// A turn of the direction during the run; absent: steady.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turn: Option<CurrentTurn>,
 }
 
 fn default_direction() -> f64 {
@@ -94,6 +97,7 @@ impl Default for CurrentSpec {
         CurrentSpec {
             speed_mps: 0.0,
             direction_deg: default_direction(),
+            turn: None,
         }
     }
 }
@@ -213,6 +217,18 @@ impl Scenario {
                 format!("must be finite, got {}", c.direction_deg),
             ));
         }
+        if let Some(turn) = &c.turn {
+            turn.validate()
+                .map_err(|(f, m)| bad(&format!("current.turn.{f}"), m))?;
+            if self.faults.current_variation.is_some() {
+                return Err(bad(
+                    "current.turn",
+                    "a turning current and a varying one (faults.current_variation) do not \
+                     combine; give one"
+                        .into(),
+                ));
+            }
+        }
         // 10 µs to 0.1 s: a step of 1e-300 s made a run of 10^299 plant steps (it hung).
         if !(1e-5..=0.1).contains(&self.plant.step_s) {
             return Err(bad(
@@ -290,6 +306,7 @@ impl Scenario {
             partial_submersion: self.plant.partial_submersion,
             noise: self.plant.noise,
             current_variation: self.faults.current_variation,
+            current_turn: self.current.turn,
             stuck_thruster: self.faults.stuck_thruster,
         }
     }

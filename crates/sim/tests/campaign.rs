@@ -213,6 +213,7 @@ fn row(k: usize) -> LogRow {
         deadline_missed: false,
         failure_action: None,
         measurement: Measurement::Fresh,
+        current_estimate_mps: [f64::NAN; 3],
     }
 }
 

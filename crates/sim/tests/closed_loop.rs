@@ -191,6 +191,7 @@ fn row(t: f64, pos_err: f64, power: f64) -> LogRow {
         deadline_missed: false,
         failure_action: None,
         measurement: Default::default(),
+        current_estimate_mps: [0.1 * t, -0.2, f64::NAN],
     }
 }
 

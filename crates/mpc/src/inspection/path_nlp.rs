@@ -103,6 +103,9 @@ pub struct PathNlp {
     first_corridor: usize,
     /// The progress schedule, if any.
     guidance: Option<Guidance>,
+    /// The estimated disturbance as a thrust added to f in the dynamics (none: the model's
+    /// own sea, `current`).
+    disturbance_thrust: Option<[f64; NU]>,
 }
 
 impl PathNlp {
@@ -139,6 +142,7 @@ impl PathNlp {
             start_sigma: 0.0,
             first_corridor: 1,
             guidance: None,
+            disturbance_thrust: None,
         }
     }
 
@@ -199,6 +203,21 @@ impl PathNlp {
 
     fn has_current(&self) -> bool {
         self.current != [0.0; 3]
+    }
+
+    /// ζ and the thrust the model integrates: f plus the disturbance's equivalent.
+    fn zeta_model_thrust(&self, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
+        let (zeta, f) = Self::zeta_f(x, u);
+        match &self.disturbance_thrust {
+            None => (zeta, f),
+            Some(d) => (zeta, core::array::from_fn(|j| f[j] + d[j])),
+        }
+    }
+
+    /// The estimated disturbance's equivalent thrust (N), added to f in the dynamics only
+    /// (the energy and limits see the commanded thrust); none for the model's own sea.
+    pub fn set_disturbance_thrust(&mut self, f: Option<[f64; NU]>) {
+        self.disturbance_thrust = f;
     }
 
     fn zeta_f(x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
@@ -349,7 +368,7 @@ impl OcpProblem for PathNlp {
         next: &mut [f64],
         jac: Option<&mut [f64]>,
     ) -> Result<(), EvalError> {
-        let (zeta, f) = Self::zeta_f(x, u);
+        let (zeta, f) = self.zeta_model_thrust(x, u);
         let (model, h, n, c) = (&self.model, self.h, self.substeps, &self.current);
         match jac {
             None => next[..NX]
@@ -376,7 +395,7 @@ impl OcpProblem for PathNlp {
             self.dynamics(k, x, u, next, Some(jac))?;
             return self.add_dynamics_hessian(k, x, u, m, hess);
         }
-        let (zeta, f) = Self::zeta_f(x, u);
+        let (zeta, f) = self.zeta_model_thrust(x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
         let (ij, h) =
             uuv::interval_jacobian_hessian(&self.model, &zeta, &f, self.h, self.substeps, &lambda);
@@ -394,7 +413,7 @@ impl OcpProblem for PathNlp {
         m: &[f64],
         hess: &mut [f64],
     ) -> Result<bool, EvalError> {
-        let (zeta, f) = Self::zeta_f(x, u);
+        let (zeta, f) = self.zeta_model_thrust(x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
         let h = uuv::rk4::interval_hessian_in_current(
             &self.model,

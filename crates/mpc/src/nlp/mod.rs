@@ -48,6 +48,11 @@ pub struct MpcNlp {
     f_prev: [f64; NU],
     state_relax: f64,
     thrust_bound: f64,
+    /// The estimated disturbance as a thrust added to f_T in the prediction (none: still
+    /// water, the study).
+    disturbance_thrust: Option<[f64; NU]>,
+    /// The thrust the R term pulls toward (none: zero thrust, the study).
+    thrust_target: Option<[f64; NU]>,
     /// The intervals' derivatives of the latest evaluations, reused when a warm start meets
     /// the same inputs again (`interval_cache`).
     cache: SharedCache,
@@ -117,6 +122,8 @@ impl MpcNlp {
             f_prev: [0.0; NU],
             state_relax: 1.0,
             thrust_bound,
+            disturbance_thrust: None,
+            thrust_target: None,
             b_t,
             model,
             cache: SharedCache::new(2 * np),
@@ -152,6 +159,25 @@ impl MpcNlp {
     /// The previously applied thrust (used by Δf_T at k = 0 when the reference is `Previous`).
     pub fn set_previous_thrust(&mut self, f: &[f64; NU]) {
         self.f_prev = *f;
+    }
+
+    /// The estimated disturbance's equivalent thrust (N), added to f_T in the dynamics only
+    /// (costs and constraints see the commanded thrust); none for still water.
+    pub fn set_disturbance_thrust(&mut self, f: Option<[f64; NU]>) {
+        self.disturbance_thrust = f;
+    }
+
+    /// The thrust f_s the R term pulls toward, (f_T − f_s)ᵀR(f_T − f_s); none: f_TᵀRf_T.
+    pub fn set_thrust_target(&mut self, f: Option<[f64; NU]>) {
+        self.thrust_target = f;
+    }
+
+    /// The thrust the model integrates: f_T plus the disturbance's equivalent.
+    fn model_thrust(&self, f: &[f64; NU]) -> [f64; NU] {
+        match &self.disturbance_thrust {
+            None => *f,
+            Some(d) => core::array::from_fn(|j| f[j] + d[j]),
+        }
     }
 
     /// Relax the bounds (Algorithm 5): positions by `state_factor`, thrust to `thrust_bound`.

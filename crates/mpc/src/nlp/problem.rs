@@ -57,16 +57,17 @@ impl OcpProblem for MpcNlp {
         jac: Option<&mut [f64]>,
     ) -> Result<(), EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
+        let fm = self.model_thrust(&f);
         let (dt, n) = (self.form.interval, self.form.substeps);
         match jac {
             None => {
-                let xn = uuv::interval(&self.model, &zeta, &f, dt, n);
+                let xn = uuv::interval(&self.model, &zeta, &fm, dt, n);
                 next[..NX].copy_from_slice(&xn);
             }
             Some(jac) => {
                 let ij = self
                     .cache
-                    .jacobian(&self.model, &zeta, &f, self.interval_steps());
+                    .jacobian(&self.model, &zeta, &fm, self.interval_steps());
                 self.write_interval_jacobian(k, &ij, next, jac);
             }
         }
@@ -89,9 +90,10 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
+        let fm = self.model_thrust(&f);
         let (ij, h) =
             self.cache
-                .jacobian_hessian(&self.model, &zeta, &f, &lambda, self.interval_steps());
+                .jacobian_hessian(&self.model, &zeta, &fm, &lambda, self.interval_steps());
         self.write_interval_jacobian(k, &ij, next, jac);
         self.add_interval_hessian(k, &h, hess);
         self.finish_next(k, &f, next)?;
@@ -128,11 +130,15 @@ impl OcpProblem for MpcNlp {
             return Ok(value);
         }
         let f = &z[st.thrust..st.thrust + NU];
-        // f_TᵀRf_T
+        // f_TᵀRf_T, or (f_T − f_s)ᵀR(f_T − f_s) toward an offset-free target
         for i in 0..NU {
-            value += self.form.r[i] * f[i] * f[i];
+            let d = match &self.thrust_target {
+                None => f[i],
+                Some(fs) => f[i] - fs[i],
+            };
+            value += self.form.r[i] * d * d;
             if let Some(g) = grad.as_deref_mut() {
-                g[st.thrust + i] += 2.0 * self.form.r[i] * f[i];
+                g[st.thrust + i] += 2.0 * self.form.r[i] * d;
             }
         }
         // γ₁ p(f_T, ν) (Eq. 20, 21)
@@ -282,9 +288,10 @@ impl OcpProblem for MpcNlp {
     ) -> Result<bool, EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
+        let fm = self.model_thrust(&f);
         let (_, h) =
             self.cache
-                .jacobian_hessian(&self.model, &zeta, &f, &lambda, self.interval_steps());
+                .jacobian_hessian(&self.model, &zeta, &fm, &lambda, self.interval_steps());
         self.add_interval_hessian(k, &h, hess);
         Ok(true)
     }

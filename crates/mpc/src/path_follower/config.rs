@@ -27,6 +27,9 @@ pub struct PathFollowerConfig {
     /// What the model knows of the sea.
     #[serde(default)]
     pub model: FollowerModel,
+    /// The current and disturbance estimator (off unless enabled).
+    #[serde(default)]
+    pub estimator: estimate::EstimatorConfig,
 }
 
 /// The receding horizon.
@@ -94,7 +97,16 @@ impl PathFollowerConfig {
     pub fn validate(&self) -> Result<(), (String, String)> {
         self.inspection.validate()?;
         self.cost.validate()?;
+        self.estimator.validate()?;
         let bad = |f: &str, m: String| Err((f.to_string(), m));
+        if self.estimator.enabled && self.model.current_world_mps != [0.0; 3] {
+            return bad(
+                "estimator.enabled",
+                "the model is given a known current (model.current_world_mps); estimate it or \
+                 give it, not both"
+                    .into(),
+            );
+        }
         let h = &self.horizon;
         if !(2..=1000).contains(&h.stages) {
             return bad(

@@ -25,6 +25,7 @@ use crate::controller::{Command, CommandSource, Diagnostics, StepStatus};
 use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
 use crate::inspection::{Guidance, PathNlp, Plan};
 use crate::mpc_solver::MpcError;
+use crate::sea::Sea;
 
 /// The iteration limit of a cold solve (the first, or after a failure outlasting the horizon).
 const COLD_ITERATIONS: usize = 300;
@@ -53,6 +54,10 @@ pub struct PathFollower {
     last_good: Option<ocp::Iterate>,
     /// σ*_k of the step (a buffer reused from step to step).
     targets: Vec<f64>,
+    /// The estimator, if the configuration enables it.
+    sea: Option<Sea>,
+    /// The last command sent (what the estimator's prediction applies).
+    last_command: [f64; NU],
 }
 
 impl PathFollower {
@@ -98,6 +103,7 @@ impl PathFollower {
             ..ocp::Settings::default()
         };
         let solver = Solver::new(&nlp, settings).map_err(MpcError::Setup)?;
+        let sea = Sea::new(&config.estimator, &model)?;
         Ok(PathFollower {
             config,
             geometry,
@@ -113,6 +119,8 @@ impl PathFollower {
             consecutive_failures: 0,
             last_good: None,
             targets: Vec::new(),
+            sea,
+            last_command: [0.0; NU],
         })
     }
 
@@ -138,6 +146,10 @@ impl PathFollower {
         self.previous.clear();
         self.consecutive_failures = 0;
         self.last_good = None;
+        self.last_command = [0.0; NU];
+        if let Some(sea) = &mut self.sea {
+            sea.reset();
+        }
     }
 
     /// σ* at time `t` (s since the start): the plan's schedule, else the path at the speed
@@ -153,6 +165,20 @@ impl PathFollower {
 
     /// The command at `t` (s since the start) for the measured state.
     pub fn step(&mut self, measured: &[f64; NX], t: f64) -> Command {
+        let command = match self.sea.as_mut() {
+            None => self.step_from(measured, t),
+            Some(sea) => {
+                let o = sea.observe(measured, t, &self.last_command);
+                self.nlp.set_disturbance_thrust(Some(o.disturbance_thrust));
+                self.step_from(&o.state, t)
+            }
+        };
+        self.last_command = command.thrust;
+        command
+    }
+
+    /// [`PathFollower::step`] from the state to plan from (measured or filtered).
+    fn step_from(&mut self, measured: &[f64; NX], t: f64) -> Command {
         let started = Instant::now();
         if !measured.iter().all(|v| v.is_finite()) || !t.is_finite() {
             return self.fallback(StepStatus::RejectedInput, None, 0, started, measured);
@@ -334,6 +360,11 @@ impl PathFollower {
                 max_iter: self.config.solver.max_iter,
                 deadline_missed: false,
                 failure_action: None,
+                current_estimate_mps: self
+                    .sea
+                    .as_ref()
+                    .and_then(|s| s.latest())
+                    .map_or([f64::NAN; 3], |e| e.current_world),
             },
         }
     }

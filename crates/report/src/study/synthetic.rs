@@ -42,6 +42,7 @@ pub fn row(t: f64) -> LogRow {
         deadline_missed: false,
         failure_action: None,
         measurement: Default::default(),
+        current_estimate_mps: [f64::NAN; 3],
     }
 }
 

@@ -94,6 +94,8 @@ pub struct LogRow {
     pub failure_action: Option<FailureAction>,
     /// What the controller was given of the measurement.
     pub measurement: Measurement,
+    /// The controller's estimate of the world-frame current (m/s; NaN without an estimator).
+    pub current_estimate_mps: [f64; 3],
 }
 
 /// a − b wrapped to (−π, π].

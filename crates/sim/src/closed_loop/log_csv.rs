@@ -29,7 +29,7 @@ const ERROR_NAMES: [&str; 4] = [
     "linear_velocity_error_mps",
     "angular_velocity_error_radps",
 ];
-const TAIL_NAMES: [&str; 16] = [
+const TAIL_NAMES: [&str; 19] = [
     "total_power_w",
     "system_power_w",
     "planned_power_max_w",
@@ -46,6 +46,9 @@ const TAIL_NAMES: [&str; 16] = [
     "deadline_missed",
     "failure_action",
     "measurement",
+    "current_estimate_x_mps",
+    "current_estimate_y_mps",
+    "current_estimate_z_mps",
 ];
 /// The `status` of the row after the last step.
 const END: &str = "end";
@@ -180,6 +183,7 @@ fn row_fields(r: &LogRow) -> Vec<String> {
     f.push(r.deadline_missed.to_string());
     f.push(failure_action_name(r.failure_action).into());
     f.push(r.measurement.name().into());
+    f.extend(r.current_estimate_mps.map(num));
     f
 }
 
@@ -417,6 +421,16 @@ fn read_rows(path: &Path) -> Result<(Vec<LogRow>, EndState), String> {
                 .text_or("measurement", "fresh")
                 .parse()
                 .map_err(|e| format!("line {line}: {e}"))?,
+            current_estimate_mps: {
+                let mut c = [f64::NAN; 3];
+                for (v, axis) in c.iter_mut().zip(["x", "y", "z"]) {
+                    let name = format!("current_estimate_{axis}_mps");
+                    if r.at.contains_key(name.as_str()) {
+                        *v = r.number(&name)?;
+                    }
+                }
+                c
+            },
         });
     }
     Err("no `end` row: the log was cut short".into())

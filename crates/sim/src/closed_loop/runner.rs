@@ -180,6 +180,7 @@ pub fn run(
             deadline_missed: diag.is_some_and(|d| d.deadline_missed),
             failure_action: diag.and_then(|d| d.failure_action),
             measurement,
+            current_estimate_mps: diag.map_or([f64::NAN; 3], |d| d.current_estimate_mps),
         });
         // Zero-order hold, after the computation delay.
         let delay = scenario.delay.at_step(dt, diag.map(|d| d.solve_time_us));
