@@ -26,6 +26,9 @@ pub struct ThrustCommand {
     pub finite_and_bounded: bool,
     /// Solves that reached their deadline (`solver.max_time_ms`) since the law started.
     pub solver_deadlines_missed: u64,
+    /// The law's estimate of the world-frame current and its standard deviations [m/s]
+    /// (none without an estimator).
+    pub current_estimate: Option<([f64; 3], [f64; 3])>,
 }
 
 /// A control law the node runs once per cycle: `mpc::Controller` behind an adapter, or
@@ -178,6 +181,7 @@ impl ControlLaw for StandIn {
                 .iter()
                 .all(|f| f.is_finite() && f.abs() <= self.gains.max_thrust),
             solver_deadlines_missed: 0,
+            current_estimate: None,
         }
     }
 
@@ -236,6 +240,10 @@ impl ControlLaw for MpcLaw {
                 .iter()
                 .all(|f| f.is_finite() && f.abs() <= d.thrust_bound + 1e-9),
             solver_deadlines_missed: self.deadlines_missed,
+            current_estimate: self
+                .controller
+                .estimate()
+                .map(|e| (e.current_world, e.current_std)),
         }
     }
 

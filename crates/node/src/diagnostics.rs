@@ -111,6 +111,12 @@ pub fn cycle_status(report: &CycleReport<'_>) -> DiagnosticStatus {
         "solver_deadlines_missed",
         r.command.as_ref().map_or(0, |c| c.solver_deadlines_missed),
     );
+    if let Some((v, sd)) = r.command.as_ref().and_then(|c| c.current_estimate) {
+        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+            s.push(&format!("current_estimate_{axis}_mps"), v[i]);
+            s.push(&format!("current_estimate_{axis}_std_mps"), sd[i]);
+        }
+    }
     let c = &report.inputs.counts;
     s.push("states_accepted", c.accepted);
     s.push("states_superseded", c.superseded);

@@ -6,7 +6,7 @@ use rosio::ros2_client::Publisher;
 use rosio::{RosNode, Topics, THRUSTERS};
 use rosmsg::{
     odometry_from_state, DiagnosticArray, Float64MultiArray, FloatStamped, Header, Odometry, Time,
-    Vector3, Wrench, WrenchStamped,
+    Twist, TwistWithCovariance, TwistWithCovarianceStamped, Vector3, Wrench, WrenchStamped,
 };
 
 /// Every publisher of the controller node.
@@ -16,6 +16,7 @@ pub struct Outputs {
     wrench: Publisher<WrenchStamped>,
     reference: Publisher<Odometry>,
     diagnostics: Publisher<DiagnosticArray>,
+    current_estimate: Publisher<TwistWithCovarianceStamped>,
     world_frame: String,
     body_frame: String,
     errors: u64,
@@ -38,6 +39,7 @@ impl Outputs {
             wrench: node.publisher(&topics.wrench())?,
             reference: node.publisher(&topics.reference())?,
             diagnostics: node.publisher(&topics.diagnostics())?,
+            current_estimate: node.publisher(&topics.current_estimate())?,
             world_frame: world_frame.into(),
             body_frame: body_frame.into(),
             errors: 0,
@@ -79,6 +81,30 @@ impl Outputs {
     pub fn publish_reference(&mut self, stamp: Time, target: &[f64; 12]) {
         let msg = odometry_from_state(stamp, &self.world_frame, &self.body_frame, target);
         let r = self.reference.publish(msg);
+        self.count(r);
+    }
+
+    /// The controller's current estimate in the world frame (linear part; m/s, variances on
+    /// the diagonal), if its law has an estimator.
+    pub fn publish_current_estimate(&mut self, stamp: Time, result: &CycleResult) {
+        let Some((v, sd)) = result.command.as_ref().and_then(|c| c.current_estimate) else {
+            return;
+        };
+        let mut covariance = [0.0; 36];
+        for i in 0..3 {
+            covariance[i * 7] = sd[i] * sd[i];
+        }
+        let msg = TwistWithCovarianceStamped {
+            header: Header::new(stamp, self.world_frame.clone()),
+            twist: TwistWithCovariance {
+                twist: Twist {
+                    linear: Vector3::from_array(v),
+                    angular: Vector3::default(),
+                },
+                covariance,
+            },
+        };
+        let r = self.current_estimate.publish(msg);
         self.count(r);
     }
 

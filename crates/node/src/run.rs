@@ -226,6 +226,7 @@ pub fn run_controller(
             stats.tracking += 1;
         }
         outputs.publish_reference(stamp, &result.target);
+        outputs.publish_current_estimate(stamp, &result);
         outputs.publish_diagnostics(diagnostics(
             stats.cycles,
             stamp,

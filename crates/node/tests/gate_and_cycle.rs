@@ -131,6 +131,7 @@ impl ControlLaw for Scripted {
             system_power_w: 0.0,
             finite_and_bounded: true,
             solver_deadlines_missed: 0,
+            current_estimate: None,
         }
     }
     fn name(&self) -> &str {

@@ -56,6 +56,12 @@ impl Topics {
         self.name("eompc/diagnostics")
     }
 
+    /// `geometry_msgs/TwistWithCovarianceStamped` out: the estimator's world-frame current
+    /// (linear part, m/s, with its variances), when the controller has an estimator.
+    pub fn current_estimate(&self) -> String {
+        self.name("eompc/current_estimate")
+    }
+
     /// `nav_msgs/Odometry` out: the target ζ_d of each cycle.
     pub fn reference(&self) -> String {
         self.name("eompc/reference")

@@ -219,6 +219,16 @@ covariance_message!(
 );
 
 pair_message!(
+    /// `geometry_msgs/msg/TwistWithCovarianceStamped`: a twist with its covariance in
+    /// `header.frame_id` at `header.stamp` (eompc publishes its current estimate as one).
+    TwistWithCovarianceStamped,
+    "geometry_msgs/msg/TwistWithCovarianceStamped",
+    "std_msgs/Header header\ngeometry_msgs/TwistWithCovariance twist\n",
+    "Stamp and frame." header: Header,
+    "The twist and its covariance." twist: TwistWithCovariance
+);
+
+pair_message!(
     /// `geometry_msgs/msg/PoseStamped`: a pose in `header.frame_id` at `header.stamp`.
     PoseStamped,
     "geometry_msgs/msg/PoseStamped",

@@ -26,7 +26,7 @@ pub use cdr::{CdrReader, CdrWriter, DecodeError};
 pub use diagnostic_msgs::{DiagnosticArray, DiagnosticStatus, KeyValue, Level};
 pub use geometry_msgs::{
     Point, Pose, PoseStamped, PoseWithCovariance, Quaternion, Transform, TransformStamped, Twist,
-    TwistWithCovariance, Vector3, Wrench, WrenchStamped,
+    TwistWithCovariance, TwistWithCovarianceStamped, Vector3, Wrench, WrenchStamped,
 };
 pub use message::{dds_type_name, Message};
 pub use nav_msgs::{Odometry, Path};
