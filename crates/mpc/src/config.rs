@@ -68,6 +68,11 @@ pub struct HorizonConfig {
     pub control: usize,
     /// RK4 substeps per interval.
     pub substeps: usize,
+    /// Every interval after the first this long (s): a non-uniform grid that keeps the
+    /// horizon's length at any control rate (e.g. 0.2 at 50 Hz: 0.02 s, then 0.2 s each);
+    /// absent: every interval is the control period 1/R_c (the study).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage_s: Option<f64>,
 }
 
 /// Cost weights (SPEC §5).
@@ -320,6 +325,17 @@ impl ControllerConfig {
     pub fn validate(&self) -> Result<(), (String, String)> {
         let bad = |f: &str, m: String| Err((f.to_string(), m));
         self.estimator.validate()?;
+        if let Some(h) = self.horizon.stage_s {
+            if !(h.is_finite() && h >= self.interval() && h <= 60.0) {
+                return bad(
+                    "horizon.stage_s",
+                    format!(
+                        "must be at least the control period {} s and at most 60 s, got {h}",
+                        self.interval()
+                    ),
+                );
+            }
+        }
         if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&self.rate_hz) {
             return bad(
                 "rate_hz",
@@ -418,6 +434,7 @@ impl ControllerConfig {
             control_horizon: self.horizon.control,
             interval: self.interval(),
             substeps: self.horizon.substeps,
+            stage_interval: self.horizon.stage_s,
             q: self.weights.q,
             r: self.weights.r,
             gamma1: self.weights.gamma1,

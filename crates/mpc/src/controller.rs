@@ -374,9 +374,10 @@ impl Controller {
     ) -> Command {
         let shifted = self.config.failure.fallback == Fallback::ShiftedPlan;
         let (thrust, source) = match self.plan_age {
-            Some(age) if shifted && age + 1 < self.plan.len() => {
+            Some(age) if shifted && self.plan_stage(age + 1) < self.plan.len() => {
                 self.plan_age = Some(age + 1);
-                (self.plan[age + 1], CommandSource::PreviousPlan(age + 1))
+                let stage = self.plan_stage(age + 1);
+                (self.plan[stage], CommandSource::PreviousPlan(age + 1))
             }
             _ => {
                 self.plan_age = None;
@@ -414,6 +415,19 @@ impl Controller {
                 failure_action: None,
                 current_estimate_mps: [f64::NAN; 3],
             },
+        }
+    }
+
+    /// The stage of the last plan that `steps` control periods after it was made fall in
+    /// (`steps` itself on a uniform grid).
+    fn plan_stage(&self, steps: usize) -> usize {
+        let form = self.mpc.nlp().formulation();
+        match form.stage_interval {
+            None => steps,
+            Some(_) => (0..=form.prediction_horizon)
+                .take_while(|&k| form.node_time(k) <= steps as f64 * form.interval + 1e-9)
+                .last()
+                .unwrap_or(0),
         }
     }
 

@@ -39,6 +39,10 @@ pub struct Formulation {
     pub interval: f64,
     /// RK4 substeps per interval (h_s = Δt / substeps).
     pub substeps: usize,
+    /// A non-uniform grid (acados' `time_steps`): the first interval Δt, every later one
+    /// this long (s), so that a high control rate keeps the horizon's length; none: all Δt.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage_interval: Option<f64>,
     /// Diagonal of Q (state error weight, 12).
     pub q: [f64; 12],
     /// Diagonal of R (thrust weight, 6).
@@ -104,6 +108,7 @@ impl Formulation {
             control_horizon: 5,
             interval: 0.2,
             substeps: 4,
+            stage_interval: None,
             q,
             r: [1.2; 6],
             gamma1: 2.0,
@@ -117,6 +122,29 @@ impl Formulation {
             terminal: Terminal::None,
             rate_reference: RateReference::Zero,
         }
+    }
+
+    /// The length of shooting interval k (s): Δt for the first (and every one on a uniform
+    /// grid), the stage interval for the others.
+    pub fn interval_of(&self, k: usize) -> f64 {
+        match self.stage_interval {
+            Some(h) if k > 0 => h,
+            _ => self.interval,
+        }
+    }
+
+    /// The time of shooting node k from the start of the horizon (s).
+    pub fn node_time(&self, k: usize) -> f64 {
+        match (self.stage_interval, k) {
+            (_, 0) => 0.0,
+            (Some(h), k) => self.interval + (k - 1) as f64 * h,
+            (None, k) => k as f64 * self.interval,
+        }
+    }
+
+    /// The horizon's length Σ_k Δt_k (s).
+    pub fn horizon_length(&self) -> f64 {
+        self.node_time(self.prediction_horizon)
     }
 
     /// Whether the power constraint is on.
@@ -151,6 +179,17 @@ impl Formulation {
                 "interval",
                 format!("must be a positive time in seconds, got {}", self.interval),
             );
+        }
+        if let Some(h) = self.stage_interval {
+            if !(h.is_finite() && h >= self.interval && h <= 60.0) {
+                return err(
+                    "stage_interval",
+                    format!(
+                        "must be at least the control period {} s and at most 60 s, got {h}",
+                        self.interval
+                    ),
+                );
+            }
         }
         if !(1..=MAX_STAGES).contains(&self.substeps) {
             return err(

@@ -5,7 +5,8 @@
 //! solve's last evaluation at stages 2…N−1. Their Jacobians and Hessians are the same
 //! numbers; this memo hands them back instead of recomputing them (the derivatives are
 //! three quarters of a solve's time). A hit needs bit-identical inputs, so it can never
-//! return anything but what the computation would give.
+//! return anything but what the computation would give (the key holds the interval's length
+//! too: a non-uniform grid's first interval is shorter than the rest).
 
 use uuv::{IntervalHessian, IntervalJacobian, Model, NU, NX};
 
@@ -13,6 +14,8 @@ use uuv::{IntervalHessian, IntervalJacobian, Model, NU, NX};
 struct Entry {
     zeta: [f64; NX],
     thrust: [f64; NU],
+    /// The interval's length (a non-uniform grid has two).
+    dt: f64,
     /// The multipliers of `hessian`, if it was computed.
     lambda: Option<[f64; NX]>,
     jacobian: IntervalJacobian,
@@ -41,12 +44,13 @@ impl IntervalCache {
         }
     }
 
-    fn find(&self, zeta: &[f64; NX], thrust: &[f64; NU]) -> Option<usize> {
+    fn find(&self, zeta: &[f64; NX], thrust: &[f64; NU], dt: f64) -> Option<usize> {
         // newest first: a shifted stage was evaluated in the last pass
         let n = self.entries.len();
-        (0..n)
-            .map(|i| (self.next + n - 1 - i) % n)
-            .find(|&i| self.entries[i].zeta == *zeta && self.entries[i].thrust == *thrust)
+        (0..n).map(|i| (self.next + n - 1 - i) % n).find(|&i| {
+            let e = &self.entries[i];
+            e.zeta == *zeta && e.thrust == *thrust && e.dt == dt
+        })
     }
 
     /// The Jacobian at (ζ, f_T), if memoised.
@@ -54,9 +58,10 @@ impl IntervalCache {
         &mut self,
         zeta: &[f64; NX],
         thrust: &[f64; NU],
+        dt: f64,
     ) -> Option<IntervalJacobian> {
         self.lookups += 1;
-        let i = self.find(zeta, thrust)?;
+        let i = self.find(zeta, thrust, dt)?;
         self.hits += 1;
         Some(self.entries[i].jacobian.clone())
     }
@@ -67,9 +72,10 @@ impl IntervalCache {
         zeta: &[f64; NX],
         thrust: &[f64; NU],
         lambda: &[f64; NX],
+        dt: f64,
     ) -> Option<(IntervalJacobian, IntervalHessian)> {
         self.lookups += 1;
-        let i = self.find(zeta, thrust)?;
+        let i = self.find(zeta, thrust, dt)?;
         let e = &self.entries[i];
         if e.lambda.as_ref() != Some(lambda) {
             return None;
@@ -83,6 +89,7 @@ impl IntervalCache {
         &mut self,
         zeta: &[f64; NX],
         thrust: &[f64; NU],
+        dt: f64,
         lambda: Option<&[f64; NX]>,
         jacobian: &IntervalJacobian,
         hessian: Option<&IntervalHessian>,
@@ -90,6 +97,7 @@ impl IntervalCache {
         let entry = Entry {
             zeta: *zeta,
             thrust: *thrust,
+            dt,
             lambda: lambda.copied(),
             jacobian: jacobian.clone(),
             hessian: hessian.copied().unwrap_or_else(IntervalHessian::zeros),
@@ -130,11 +138,11 @@ impl SharedCache {
         thrust: &[f64; NU],
         (dt, substeps): (f64, usize),
     ) -> IntervalJacobian {
-        if let Some(ij) = self.lock().jacobian(zeta, thrust) {
+        if let Some(ij) = self.lock().jacobian(zeta, thrust, dt) {
             return ij;
         }
         let ij = uuv::interval_jacobian(model, zeta, thrust, dt, substeps);
-        self.lock().store(zeta, thrust, None, &ij, None);
+        self.lock().store(zeta, thrust, dt, None, &ij, None);
         ij
     }
 
@@ -147,11 +155,12 @@ impl SharedCache {
         lambda: &[f64; NX],
         (dt, substeps): (f64, usize),
     ) -> (IntervalJacobian, IntervalHessian) {
-        if let Some(both) = self.lock().jacobian_hessian(zeta, thrust, lambda) {
+        if let Some(both) = self.lock().jacobian_hessian(zeta, thrust, lambda, dt) {
             return both;
         }
         let (ij, h) = uuv::interval_jacobian_hessian(model, zeta, thrust, dt, substeps, lambda);
-        self.lock().store(zeta, thrust, Some(lambda), &ij, Some(&h));
+        self.lock()
+            .store(zeta, thrust, dt, Some(lambda), &ij, Some(&h));
         (ij, h)
     }
 }

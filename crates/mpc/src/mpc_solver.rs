@@ -90,11 +90,11 @@ impl MpcSolver {
         let s_init = self.initial_state();
         let start = match (warm, self.has_solution) {
             (WarmStart::ShiftPrimal, true) => {
-                self.solver.shift_stages();
+                self.shift();
                 Start::WarmPrimal
             }
             (WarmStart::ShiftPrimalDual, true) => {
-                self.solver.shift_stages();
+                self.shift();
                 Start::WarmPrimalDual
             }
             _ => {
@@ -118,6 +118,19 @@ impl MpcSolver {
         let info = self.solver.solve(&self.nlp, start);
         self.has_solution = info.status.is_success() || info.status == ocp::Status::RealTimeStep;
         info
+    }
+
+    /// The previous solution moved on by one control period: one stage on a uniform grid,
+    /// on a non-uniform one the fraction Δt/h of the later stages (interpolated).
+    fn shift(&mut self) {
+        let form = self.nlp.formulation();
+        match form.stage_interval {
+            None => self.solver.shift_stages(),
+            Some(h) => {
+                let alpha = form.interval / h;
+                self.solver.shift_stages_by(alpha);
+            }
+        }
     }
 
     /// Forget the previous solution: the next solve starts cold.

@@ -53,11 +53,13 @@ impl Target<'_> {
 }
 
 /// Samples a [`ReferenceSource`] as a controller's configuration says: at t + lookahead, and
-/// for a preview at every shooting node t + lookahead + kΔt, k = 0..=N_p.
+/// for a preview at every shooting node t + lookahead + τ_k, k = 0..=N_p (τ_k = kΔt on a
+/// uniform grid).
 #[derive(Clone, Debug)]
 pub(crate) struct ReferenceSampler {
     lookahead_s: f64,
-    interval_s: f64,
+    /// The shooting nodes' times from the horizon's start (s).
+    node_times: Vec<f64>,
     preview: bool,
     targets: Vec<[f64; NX]>,
 }
@@ -66,7 +68,7 @@ impl ReferenceSampler {
     /// A sampler with no buffer, to stand in while the real one is lent out.
     pub(crate) const EMPTY: ReferenceSampler = ReferenceSampler {
         lookahead_s: 0.0,
-        interval_s: 0.0,
+        node_times: Vec::new(),
         preview: false,
         targets: Vec::new(),
     };
@@ -78,9 +80,10 @@ impl ReferenceSampler {
         } else {
             1
         };
+        let form = config.formulation();
         ReferenceSampler {
             lookahead_s: config.reference.lookahead_s,
-            interval_s: config.interval(),
+            node_times: (0..len).map(|k| form.node_time(k)).collect(),
             preview,
             targets: vec![[0.0; NX]; len],
         }
@@ -90,10 +93,10 @@ impl ReferenceSampler {
     /// turns into the branch of the measured yaw (the reference and the vehicle may count
     /// turns differently, e.g. a ROS pose's yaw in (−π, π]), the same shift at every stage.
     pub(crate) fn sample(&mut self, source: &dyn ReferenceSource, t: f64, yaw: f64) -> Target<'_> {
-        let (lookahead, dt) = (self.lookahead_s, self.interval_s);
+        let lookahead = self.lookahead_s;
         if self.preview {
-            for (j, target) in self.targets.iter_mut().enumerate() {
-                *target = source.reference(t + lookahead + j as f64 * dt);
+            for (target, tau) in self.targets.iter_mut().zip(&self.node_times) {
+                *target = source.reference(t + lookahead + tau);
             }
         } else {
             self.targets[0] = source.reference(t + lookahead);

@@ -2,7 +2,9 @@
 //! current it estimates against the one the plant is given, and offset-free station keeping
 //! in a current that turns while the plant's damping is 20 % off the model's.
 
-use mpc::{Controller, ControllerConfig, Variant};
+mod common;
+
+use mpc::{Controller, Variant};
 use sim::closed_loop::{run, Log, Policy, World};
 use sim::current::CurrentTurn;
 use sim::faults::Mismatch;
@@ -11,14 +13,7 @@ use sim::scenario::{ReferenceSpec, Scenario};
 use uuv::VehicleParams;
 
 fn controller(overrides: &[&str]) -> Controller {
-    let text = mpc::PAPER_CONFIGS
-        .iter()
-        .find(|(x, _)| *x == Variant::CoMpc1)
-        .unwrap()
-        .1;
-    let ov: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    let cfg = ControllerConfig::with_overrides(text, "test", &ov).unwrap();
-    Controller::new(cfg, &VehicleParams::rexrov2().unwrap()).unwrap()
+    common::controller(Variant::CoMpc1, overrides)
 }
 
 fn run_with(scenario: &Scenario, overrides: &[&str]) -> Log {

@@ -277,8 +277,18 @@ impl MpcNlp {
     }
 
     /// The RK4 interval's step and substeps.
-    fn interval_steps(&self) -> (f64, usize) {
-        (self.form.interval, self.form.substeps)
+    /// Shooting interval k's length and RK4 substeps.
+    fn interval_steps(&self, k: usize) -> (f64, usize) {
+        (self.form.interval_of(k), self.form.substeps)
+    }
+
+    /// The weight of stage k's running cost on a non-uniform grid, Δt_k / h (the cost is a
+    /// sum over intervals standing for an integral, so a short first interval weighs less);
+    /// none on a uniform grid (every weight 1, the study).
+    fn stage_weight(&self, k: usize) -> Option<f64> {
+        self.form
+            .stage_interval
+            .map(|h| self.form.interval_of(k) / h)
     }
 
     /// Lookups and hits of the interval memo since the NLP was built.

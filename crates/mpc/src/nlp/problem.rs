@@ -58,7 +58,7 @@ impl OcpProblem for MpcNlp {
     ) -> Result<(), EvalError> {
         let (zeta, f) = self.interval_input(k, x, u);
         let fm = self.model_thrust(&f);
-        let (dt, n) = (self.form.interval, self.form.substeps);
+        let (dt, n) = self.interval_steps(k);
         match jac {
             None => {
                 let xn = uuv::interval(&self.model, &zeta, &fm, dt, n);
@@ -67,7 +67,7 @@ impl OcpProblem for MpcNlp {
             Some(jac) => {
                 let ij = self
                     .cache
-                    .jacobian(&self.model, &zeta, &fm, self.interval_steps());
+                    .jacobian(&self.model, &zeta, &fm, self.interval_steps(k));
                 self.write_interval_jacobian(k, &ij, next, jac);
             }
         }
@@ -93,7 +93,7 @@ impl OcpProblem for MpcNlp {
         let fm = self.model_thrust(&f);
         let (ij, h) =
             self.cache
-                .jacobian_hessian(&self.model, &zeta, &fm, &lambda, self.interval_steps());
+                .jacobian_hessian(&self.model, &zeta, &fm, &lambda, self.interval_steps(k));
         self.write_interval_jacobian(k, &ij, next, jac);
         self.add_interval_hessian(k, &h, hess);
         self.finish_next(k, &f, next)?;
@@ -170,6 +170,12 @@ impl OcpProblem for MpcNlp {
                 }
             }
         }
+        if let Some(w) = self.stage_weight(k) {
+            value *= w;
+            if let Some(g) = grad.as_deref_mut() {
+                g[..nz].iter_mut().for_each(|v| *v *= w);
+            }
+        }
         Ok(value)
     }
 
@@ -184,7 +190,13 @@ impl OcpProblem for MpcNlp {
         let nz = st.nx + st.nu;
         let terminal = k == self.form.prediction_horizon;
         let scale = if terminal { self.form.gamma3 } else { 1.0 };
-        let mut add = |i: usize, j: usize, v: f64| hess[j * nz + i] += v;
+        let weight = if terminal { None } else { self.stage_weight(k) };
+        let mut add = |i: usize, j: usize, v: f64| {
+            hess[j * nz + i] += match weight {
+                None => v,
+                Some(w) => w * v,
+            }
+        };
         for i in 0..NX {
             add(i, i, 2.0 * scale * self.form.q[i]);
         }
@@ -291,7 +303,7 @@ impl OcpProblem for MpcNlp {
         let fm = self.model_thrust(&f);
         let (_, h) =
             self.cache
-                .jacobian_hessian(&self.model, &zeta, &fm, &lambda, self.interval_steps());
+                .jacobian_hessian(&self.model, &zeta, &fm, &lambda, self.interval_steps(k));
         self.add_interval_hessian(k, &h, hess);
         Ok(true)
     }

@@ -85,6 +85,45 @@ impl Solver {
         }
     }
 
+    /// Move the point by a fraction α ∈ (0, 1] of a stage on a grid whose first interval is
+    /// α times the others (a non-uniform grid's warm start: the new node k ≥ 1 lies α of the
+    /// way from old node k to old node k+1, the new node 0 is the old node 1): stage 0 takes
+    /// stage 1's values and stage k ≥ 1 the blend (1 − α)·(its own) + α·(stage k+1's), for
+    /// every variable and multiplier where the dimensions overlap; the last stage keeps its
+    /// own. α = 1 is [`Solver::shift_stages`].
+    pub fn shift_stages_by(&mut self, alpha: f64) {
+        if alpha >= 1.0 || !alpha.is_finite() {
+            self.shift_stages();
+            return;
+        }
+        let alpha = alpha.max(0.0);
+        let lay = &self.layout;
+        let it = &mut self.cur;
+        let blend = |v: &mut [f64], dst: usize, src: usize, n: usize, a: f64| {
+            for i in 0..n {
+                v[dst + i] = (1.0 - a) * v[dst + i] + a * v[src + i];
+            }
+        };
+        for k in 0..lay.horizon() {
+            let a = if k == 0 { 1.0 } else { alpha };
+            let (da, db) = (lay.dims[k], lay.dims[k + 1]);
+            let (za, zb) = (lay.z_off[k], lay.z_off[k + 1]);
+            let nxm = da.nx.min(db.nx);
+            let num = da.nu.min(db.nu);
+            for v in [&mut it.z, &mut it.zl, &mut it.zu] {
+                blend(v, za, zb, nxm, a);
+                blend(v, za + da.nx, zb + db.nx, num, a);
+            }
+            let (xa, xb) = (lay.x_off[k], lay.x_off[k + 1]);
+            blend(&mut it.pi, xa, xb, nxm, a);
+            let ngm = da.ng.min(db.ng);
+            let (ga, gb) = (lay.g_off[k], lay.g_off[k + 1]);
+            for v in [&mut it.s, &mut it.y, &mut it.vl, &mut it.vu] {
+                blend(v, ga, gb, ngm, a);
+            }
+        }
+    }
+
     /// The current point as an independent [`KktPoint`](crate::KktPoint) in the problem's
     /// units (allocates; for checking, not for the control loop).
     pub fn kkt_point(&self) -> crate::KktPoint {
