@@ -1,8 +1,9 @@
 //! One filter step (prediction over 0.2 s with its 21-direction Jacobian, then the twelve
 //! scalar corrections): what the estimator adds to a control step.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion};
 use estimate::{Ekf, EstimatorConfig};
+use std::hint::black_box;
 use uuv::{Model, VehicleParams};
 
 fn bench(c: &mut Criterion) {

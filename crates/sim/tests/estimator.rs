@@ -5,27 +5,18 @@
 mod common;
 
 use mpc::{Controller, Variant};
-use sim::closed_loop::{run, Log, Policy, World};
+use sim::closed_loop::Log;
 use sim::current::CurrentTurn;
 use sim::faults::Mismatch;
 use sim::plant::noise::SensorNoise;
 use sim::scenario::{ReferenceSpec, Scenario};
-use uuv::VehicleParams;
 
 fn controller(overrides: &[&str]) -> Controller {
     common::controller(Variant::CoMpc1, overrides)
 }
 
 fn run_with(scenario: &Scenario, overrides: &[&str]) -> Log {
-    let world = World::new(scenario).unwrap();
-    let mut policy = Policy::Mpc(Box::new(controller(overrides)));
-    run(
-        &mut policy,
-        &world,
-        &VehicleParams::rexrov2().unwrap(),
-        &mut |_, _| {},
-    )
-    .unwrap()
+    common::run_controller(controller(overrides), scenario)
 }
 
 fn hold(duration_s: f64) -> Scenario {

@@ -6,9 +6,8 @@
 mod common;
 
 use mpc::{Controller, Variant};
-use sim::closed_loop::{run, Log, Policy, World};
+use sim::closed_loop::Log;
 use sim::scenario::{ReferenceSpec, Scenario};
-use uuv::VehicleParams;
 
 fn controller(overrides: &[&str]) -> Controller {
     common::controller(Variant::EoMpc1, overrides)
@@ -17,15 +16,7 @@ fn controller(overrides: &[&str]) -> Controller {
 fn inspection(duration_s: f64, overrides: &[&str]) -> Log {
     let mut s = Scenario::new(ReferenceSpec::Preset("blue-endeavour".into()));
     s.duration_s = Some(duration_s);
-    let world = World::new(&s).unwrap();
-    let mut policy = Policy::Mpc(Box::new(controller(overrides)));
-    run(
-        &mut policy,
-        &world,
-        &VehicleParams::rexrov2().unwrap(),
-        &mut |_, _| {},
-    )
-    .unwrap()
+    common::run_controller(controller(overrides), &s)
 }
 
 #[test]

@@ -172,7 +172,7 @@ impl OcpProblem for MpcNlp {
         }
         if let Some(w) = self.stage_weight(k) {
             value *= w;
-            if let Some(g) = grad.as_deref_mut() {
+            if let Some(g) = grad {
                 g[..nz].iter_mut().for_each(|v| *v *= w);
             }
         }

@@ -14,3 +14,19 @@ pub fn controller(variant: Variant, overrides: &[&str]) -> Controller {
     let cfg = ControllerConfig::with_overrides(text, "test", &ov).unwrap();
     Controller::new(cfg, &VehicleParams::rexrov2().unwrap()).unwrap()
 }
+
+/// `controller` in closed loop on the plant through `scenario`.
+pub fn run_controller(
+    controller: Controller,
+    scenario: &sim::scenario::Scenario,
+) -> sim::closed_loop::Log {
+    let world = sim::closed_loop::World::new(scenario).unwrap();
+    let mut policy = sim::closed_loop::Policy::Mpc(Box::new(controller));
+    sim::closed_loop::run(
+        &mut policy,
+        &world,
+        &VehicleParams::rexrov2().unwrap(),
+        &mut |_, _| {},
+    )
+    .unwrap()
+}
