@@ -15,6 +15,7 @@ use crate::error::EstimatorError;
 /// (M⁻¹B_T)⁻¹ and M⁻¹ of a model.
 #[derive(Clone, Debug)]
 pub struct EquivalentThrust {
+    model: Model,
     inverse_thrust_acceleration: Matrix6<f64>,
     mass_inverse: Matrix6<f64>,
 }
@@ -29,9 +30,15 @@ impl EquivalentThrust {
             .filter(|m| m.iter().all(|v| v.is_finite()))
             .ok_or(EstimatorError::SingularAllocation)?;
         Ok(EquivalentThrust {
+            model: model.clone(),
             inverse_thrust_acceleration: inverse,
             mass_inverse: model.mass_inverse(),
         })
+    }
+
+    /// The model it was built for.
+    pub fn model(&self) -> &Model {
+        &self.model
     }
 
     /// f_d for an estimate (N per thruster); zero if anything is not finite.

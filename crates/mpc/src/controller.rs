@@ -218,6 +218,26 @@ impl Controller {
         command
     }
 
+    /// Plan in a known world-frame current (m/s) from the next step on, in place of the
+    /// estimator's (or of still water without one); none: back to the estimate. A
+    /// non-finite current is ignored.
+    pub fn set_known_current(&mut self, current: Option<[f64; 3]>) -> Result<(), MpcError> {
+        match (&mut self.sea, current) {
+            (Some(sea), c) => sea.set_known_current(c),
+            (None, Some(c)) if c.iter().all(|v| v.is_finite()) => {
+                self.sea = Some(Sea::told(self.mpc.nlp().model(), c)?);
+            }
+            (None, _) => {}
+        }
+        Ok(())
+    }
+
+    /// The disturbance thrust the model carries in this step's prediction (none in still
+    /// water).
+    pub fn disturbance_thrust(&self) -> Option<[f64; NU]> {
+        self.mpc.nlp().disturbance_thrust()
+    }
+
     /// The estimator's latest estimate (none without an estimator, or before a step).
     pub fn estimate(&self) -> Option<estimate::Estimate> {
         self.sea.as_ref().and_then(|s| s.latest())

@@ -1,8 +1,9 @@
 //! What a controller knows of the sea: its estimator (if `[estimator] enabled`), run on each
-//! measurement, and what the step plans with — the filtered state and the disturbance's
-//! equivalent thrust for the model's prediction. Shared by the study's controllers and EO-PF.
+//! measurement, and a current it may be told (the node's `eompc/current`); and what the step
+//! plans with — the filtered state and the disturbance's equivalent thrust for the model's
+//! prediction. Shared by the study's controllers and EO-PF.
 
-use estimate::{Ekf, EquivalentThrust, Estimate, EstimatorConfig};
+use estimate::{Ekf, EquivalentThrust, Estimate, EstimatorConfig, EstimatorError};
 use uuv::{Model, NU, NX};
 
 use crate::mpc_solver::MpcError;
@@ -14,18 +15,26 @@ pub struct Observation {
     pub state: [f64; NX],
     /// The thrust the model adds to f_T for the estimated disturbance (N).
     pub disturbance_thrust: [f64; NU],
-    /// The filter's estimate.
+    /// The estimate (the known current in place of the filter's, if one was given).
     pub estimate: Estimate,
 }
 
-/// The estimator of a controller and the constants to use its estimate.
+/// The estimator of a controller, a known current, and the constants to use them.
 #[derive(Clone, Debug)]
 pub struct Sea {
-    ekf: Ekf,
+    ekf: Option<Ekf>,
     equivalent: EquivalentThrust,
     filtered_state: bool,
     input_target: bool,
+    known_current: Option<[f64; 3]>,
     latest: Option<Estimate>,
+}
+
+fn setup(e: EstimatorError) -> MpcError {
+    match e {
+        EstimatorError::Config { field, message } => MpcError::Config(field, message),
+        other => MpcError::Config("estimator".into(), other.to_string()),
+    }
 }
 
 impl Sea {
@@ -34,33 +43,68 @@ impl Sea {
         if !config.enabled {
             return Ok(None);
         }
-        let setup = |e: estimate::EstimatorError| match e {
-            estimate::EstimatorError::Config { field, message } => MpcError::Config(field, message),
-            other => MpcError::Config("estimator".into(), other.to_string()),
-        };
         Ok(Some(Sea {
-            ekf: Ekf::new(config, model.clone()).map_err(setup)?,
+            ekf: Some(Ekf::new(config, model.clone()).map_err(setup)?),
             equivalent: EquivalentThrust::new(model).map_err(setup)?,
             filtered_state: config.filtered_state,
             input_target: config.input_target,
+            known_current: None,
             latest: None,
         }))
     }
 
+    /// No estimator, only a current the controller is told (planned from the measurement,
+    /// with the offset-free thrust target as the estimator's default).
+    pub fn told(model: &Model, current: [f64; 3]) -> Result<Sea, MpcError> {
+        Ok(Sea {
+            ekf: None,
+            equivalent: EquivalentThrust::new(model).map_err(setup)?,
+            filtered_state: false,
+            input_target: EstimatorConfig::default().input_target,
+            known_current: Some(current),
+            latest: None,
+        })
+    }
+
+    /// Use `current` (world frame, m/s) in place of the filter's estimate from now on; none:
+    /// back to the estimate (or still water without an estimator).
+    pub fn set_known_current(&mut self, current: Option<[f64; 3]>) {
+        self.known_current = current.filter(|c| c.iter().all(|v| v.is_finite()));
+    }
+
     /// Take the measurement at `t` (s), with `applied` the thrust commanded since the last.
     pub fn observe(&mut self, measured: &[f64; NX], t: f64, applied: &[f64; NU]) -> Observation {
-        let estimate = self.ekf.step(measured, t, applied);
+        let mut estimate = match &mut self.ekf {
+            Some(ekf) => ekf.step(measured, t, applied),
+            None => Estimate {
+                state: *measured,
+                current_world: [0.0; 3],
+                current_std: [0.0; 3],
+                bias: [0.0; 6],
+                bias_std: [0.0; 6],
+                skipped_components: 0,
+            },
+        };
+        if let Some(c) = self.known_current {
+            estimate.current_world = c;
+            estimate.current_std = [0.0; 3];
+        }
         self.latest = Some(estimate);
-        let state = if self.filtered_state {
+        let state = if self.filtered_state && self.ekf.is_some() {
             estimate.state
         } else {
             *measured
         };
+        let model = self.model_of_estimate();
         Observation {
             state,
-            disturbance_thrust: self.equivalent.of(self.ekf.process().model(), &estimate),
+            disturbance_thrust: self.equivalent.of(model, &estimate),
             estimate,
         }
+    }
+
+    fn model_of_estimate(&self) -> &Model {
+        self.equivalent.model()
     }
 
     /// The thrust that holds `target` in the estimated sea (none unless `input_target` and
@@ -69,7 +113,7 @@ impl Sea {
         let estimate = self.latest.filter(|_| self.input_target)?;
         Some(
             self.equivalent
-                .holding(self.ekf.process().model(), &estimate, target),
+                .holding(self.model_of_estimate(), &estimate, target),
         )
     }
 
@@ -78,9 +122,11 @@ impl Sea {
         self.latest
     }
 
-    /// Forget the run.
+    /// Forget the run (a known current stays known).
     pub fn reset(&mut self) {
-        self.ekf.reset();
+        if let Some(ekf) = &mut self.ekf {
+            ekf.reset();
+        }
         self.latest = None;
     }
 }

@@ -47,6 +47,10 @@ pub trait ControlLaw: Send {
 
     /// A name for diagnostics and logs.
     fn name(&self) -> &str;
+
+    /// Plan in this known world-frame current (m/s) from now on; laws without a model of
+    /// the sea ignore it.
+    fn set_known_current(&mut self, _current: [f64; 3]) {}
 }
 
 /// Gains of [`StandIn`]: body-frame PD on pose and twist.
@@ -253,5 +257,10 @@ impl ControlLaw for MpcLaw {
 
     fn name(&self) -> &str {
         &self.name
+    }
+
+    fn set_known_current(&mut self, current: [f64; 3]) {
+        // the controller was built, so its model's B_T is invertible: this cannot fail
+        let _ = self.controller.set_known_current(Some(current));
     }
 }

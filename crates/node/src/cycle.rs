@@ -99,6 +99,13 @@ impl CycleCore {
         self.law.name()
     }
 
+    /// Pass a known current from the inbox on to the law.
+    pub fn take_current(&mut self, current: Option<[f64; 3]>) {
+        if let Some(c) = current {
+            self.law.set_known_current(c);
+        }
+    }
+
     /// The law's control period, if it has one.
     pub fn law_interval(&self) -> Option<f64> {
         self.law.interval()

@@ -128,6 +128,7 @@ pub fn cycle_status(report: &CycleReport<'_>) -> DiagnosticStatus {
     s.push("rejected_out_of_order", c.out_of_order);
     s.push("rejected_malformed", c.malformed);
     s.push("targets_rejected", report.inputs.targets_rejected);
+    s.push("currents_rejected", report.inputs.currents_rejected);
     s
 }
 

@@ -7,7 +7,7 @@ use crate::state_gate::{RejectionCounts, StateGate, StateSample};
 use rosio::ros2_client::dds::rustdds::mio1::{Interest, Token};
 use rosio::ros2_client::Subscription;
 use rosio::{spawn_reader, Reader, MAX_TAKE};
-use rosmsg::{state_from_odometry, Empty, Odometry, Time};
+use rosmsg::{state_from_odometry, Empty, Odometry, Time, TwistWithCovarianceStamped};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::Instant;
 
@@ -19,6 +19,8 @@ pub struct Inbox {
     latest_used: bool,
     target: Option<[f64; 12]>,
     targets_rejected: u64,
+    current: Option<[f64; 3]>,
+    currents_rejected: u64,
     trigger: Option<Instant>,
     quaternion_tolerance: f64,
 }
@@ -38,6 +40,10 @@ pub struct Snapshot {
     pub counts: RejectionCounts,
     /// Refused target messages.
     pub targets_rejected: u64,
+    /// A new known current (world frame, m/s), if one arrived.
+    pub current: Option<[f64; 3]>,
+    /// Refused current messages (not finite).
+    pub currents_rejected: u64,
 }
 
 impl Inbox {
@@ -49,6 +55,8 @@ impl Inbox {
             latest_used: true,
             target: None,
             targets_rejected: 0,
+            current: None,
+            currents_rejected: 0,
             trigger: None,
             quaternion_tolerance,
         }
@@ -73,6 +81,17 @@ impl Inbox {
         }
     }
 
+    /// Offer a known current: the linear part of the twist, in the world frame (m/s).
+    pub fn offer_current(&mut self, msg: &TwistWithCovarianceStamped) {
+        let v = &msg.twist.twist.linear;
+        let c = [v.x, v.y, v.z];
+        if c.iter().all(|x| x.is_finite()) {
+            self.current = Some(c);
+        } else {
+            self.currents_rejected += 1;
+        }
+    }
+
     /// A start trigger arrived.
     pub fn offer_trigger(&mut self, received: Instant) {
         self.trigger = Some(received);
@@ -94,6 +113,8 @@ impl Inbox {
             trigger: self.trigger.take(),
             counts: self.gate.counts(),
             targets_rejected: self.targets_rejected,
+            current: self.current.take(),
+            currents_rejected: self.currents_rejected,
         }
     }
 }
@@ -111,6 +132,8 @@ pub struct Inputs {
     pub target: Subscription<Odometry>,
     /// `eompc/start`.
     pub start: Subscription<Empty>,
+    /// `eompc/current`.
+    pub current: Subscription<TwistWithCovarianceStamped>,
 }
 
 /// Start the thread that moves messages from DDS into `inbox` as they arrive.
@@ -121,7 +144,8 @@ pub fn spawn_inbox_reader(inputs: Inputs, inbox: Arc<Mutex<Inbox>>) -> Result<Re
         |inputs, registry| {
             registry.register(&mut inputs.state, Token(0), Interest::READABLE)?;
             registry.register(&mut inputs.target, Token(1), Interest::READABLE)?;
-            registry.register(&mut inputs.start, Token(2), Interest::READABLE)
+            registry.register(&mut inputs.start, Token(2), Interest::READABLE)?;
+            registry.register(&mut inputs.current, Token(3), Interest::READABLE)
         },
         move |inputs| drain(inputs, &inbox),
     )
@@ -141,6 +165,13 @@ fn drain(inputs: &Inputs, inbox: &Mutex<Inbox>) {
             Ok(Some((msg, _))) => lock(inbox).offer_target(&msg),
             Ok(None) => break,
             Err(_) => lock(inbox).targets_rejected += 1,
+        }
+    }
+    for _ in 0..MAX_TAKE {
+        match inputs.current.take() {
+            Ok(Some((msg, _))) => lock(inbox).offer_current(&msg),
+            Ok(None) => break,
+            Err(_) => lock(inbox).currents_rejected += 1,
         }
     }
     for _ in 0..MAX_TAKE {

@@ -130,6 +130,7 @@ pub fn run_controller(
         state: ros.subscription(&topics.pose_gt())?,
         target: ros.subscription(&topics.target())?,
         start: ros.subscription(&topics.start())?,
+        current: ros.subscription(&topics.current())?,
     };
     let inbox = Arc::new(Mutex::new(Inbox::new(
         StateGate::new(config),
@@ -187,6 +188,7 @@ pub fn run_controller(
         if let Some(t) = inputs.target {
             refs.on_target(t);
         }
+        core.take_current(inputs.current);
         if let Some(s) = inputs.state {
             refs.on_state(s.received);
         }

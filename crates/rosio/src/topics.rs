@@ -67,6 +67,12 @@ impl Topics {
         self.name("eompc/reference")
     }
 
+    /// `geometry_msgs/TwistWithCovarianceStamped` in: a known world-frame current (linear
+    /// part, m/s) for the controller's model, in place of its estimate.
+    pub fn current(&self) -> String {
+        self.name("eompc/current")
+    }
+
     /// `nav_msgs/Odometry` in: a target state that replaces the trajectory.
     pub fn target(&self) -> String {
         self.name("eompc/target")

@@ -167,6 +167,11 @@ impl MpcNlp {
         self.disturbance_thrust = f;
     }
 
+    /// The disturbance's equivalent thrust in the dynamics (none: still water).
+    pub fn disturbance_thrust(&self) -> Option<[f64; NU]> {
+        self.disturbance_thrust
+    }
+
     /// The thrust f_s the R term pulls toward, (f_T − f_s)ᵀR(f_T − f_s); none: f_TᵀRf_T.
     pub fn set_thrust_target(&mut self, f: Option<[f64; NU]>) {
         self.thrust_target = f;
