@@ -1,8 +1,7 @@
 //! `eompc`: the command-line tool. Thin: parses arguments, calls the library crates, prints.
 
-mod cli;
-
 use clap::{Parser, Subcommand};
+use eompc_cli::cli;
 use std::process::ExitCode;
 
 /// Energy-optimal model predictive control for underwater vehicles.

@@ -87,8 +87,23 @@ pub fn mission(
     Ok((mission, traj))
 }
 
-/// Run `eompc plan`.
-pub fn run(args: Args) -> Result<(), CliError> {
+/// A plan as `eompc plan` makes it: the configuration used, the path, the outcome and its
+/// summary. The Python binding's `plan` returns this same computation.
+pub struct Planned {
+    /// The planner's configuration, every field as used.
+    pub config: PlanConfig,
+    /// The path's timed reference (for the figures).
+    pub trajectory: trajectory::Trajectory,
+    /// The solve and how it was found.
+    pub outcome: plan::PlanOutcome,
+    /// What `--json` prints.
+    pub summary: PlanSummary,
+    /// The current: speed (m/s) and direction (degrees from +x toward +y).
+    pub current: [f64; 2],
+}
+
+/// Solve, check (and with `--refine` refine) the plan `args` ask for.
+pub fn compute(args: &Args) -> Result<Planned, CliError> {
     let config = plan_config(args.config.as_deref(), &args.set)?;
     let params = super::load::vehicle_params(args.vehicle.as_deref())?;
     let reference = match (&args.waypoints, &args.trajectory) {
@@ -100,7 +115,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         args.current.unwrap_or(0.0),
         args.current_direction.unwrap_or(90.0),
     ];
-    let (mission, traj) = mission(&config, &reference, params, current)?;
+    let (mission, trajectory) = mission(&config, &reference, params, current)?;
     let outcome = plan::plan(&config, &mission).map_err(|e| CliError(e.to_string()))?;
     let model = uuv::Model::controller(&mission.params).map_err(|e| CliError(e.to_string()))?;
     let plan = &outcome.solved.plan;
@@ -120,22 +135,48 @@ pub fn run(args: Args) -> Result<(), CliError> {
         None
     };
     let summary = PlanSummary::new(&config, &mission, &outcome, &check, refinement.as_ref());
-    if let Some(dir) = &args.out {
-        write_plan(dir, &config, &summary, plan, &traj)?;
-    }
-    if args.json {
-        print!("{}", json(&summary)?);
-    } else {
-        print_summary(&summary, current);
-    }
-    if !outcome.solved.converged() {
-        return Err(CliError(format!(
+    Ok(Planned {
+        config,
+        trajectory,
+        outcome,
+        summary,
+        current,
+    })
+}
+
+/// The error of a plan whose solve did not converge (what it reached is still written).
+pub fn not_converged(planned: &Planned) -> Option<CliError> {
+    (!planned.outcome.solved.converged()).then(|| {
+        CliError(format!(
             "the plan's solve did not converge ({}, {} iterations); what it reached is written \
              but is not an optimum",
-            summary.status, summary.iterations
-        )));
+            planned.summary.status, planned.summary.iterations
+        ))
+    })
+}
+
+/// Run `eompc plan`.
+pub fn run(args: Args) -> Result<(), CliError> {
+    let planned = compute(&args)?;
+    let summary = &planned.summary;
+    if let Some(dir) = &args.out {
+        write_plan(
+            dir,
+            &planned.config,
+            summary,
+            &planned.outcome.solved.plan,
+            &planned.trajectory,
+        )?;
     }
-    Ok(())
+    if args.json {
+        print!("{}", json(summary)?);
+    } else {
+        print_summary(summary, planned.current);
+    }
+    match not_converged(&planned) {
+        Some(err) => Err(err),
+        None => Ok(()),
+    }
 }
 
 fn print_summary(s: &PlanSummary, current: [f64; 2]) {

@@ -160,21 +160,16 @@ fn follower(args: &Args) -> Result<FollowerSpec, CliError> {
     Ok(FollowerSpec { config, plan })
 }
 
-/// Run `eompc simulate`.
-pub fn run(args: Args) -> Result<(), CliError> {
-    let start_time_ns = args
-        .start_time
-        .unwrap_or_else(sim::record::clock::wall_clock_ns);
-    if let Some(path) = &args.mcap {
-        sim::record::check_replaceable(path).map_err(|e| CliError(format!("--mcap: {e}")))?;
-    }
+/// The run `args` ask for: the vehicle and the spec (who controls, the scenario). The Python
+/// binding's `simulate` builds its [`Args`] and runs this same spec.
+pub fn run_spec(args: &Args) -> Result<(uuv::VehicleParams, RunSpec), CliError> {
     let params = vehicle_params(args.vehicle.as_deref())?;
     if args.plan.is_some() && args.controller != SimController::EoPf {
         return Err(CliError("--plan guides --controller eo-pf only".into()));
     }
     let controller = match args.controller {
         SimController::Idle => ControllerSpec::Idle,
-        SimController::EoPf => ControllerSpec::PathFollower(Box::new(follower(&args)?)),
+        SimController::EoPf => ControllerSpec::PathFollower(Box::new(follower(args)?)),
         SimController::Mpc(variant) => ControllerSpec::Mpc(Box::new(controller_config(
             variant,
             args.config.as_deref(),
@@ -184,8 +179,20 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let spec = RunSpec {
         name: controller.name().into(),
         controller,
-        scenario: scenario(&args)?,
+        scenario: scenario(args)?,
     };
+    Ok((params, spec))
+}
+
+/// Run `eompc simulate`.
+pub fn run(args: Args) -> Result<(), CliError> {
+    let start_time_ns = args
+        .start_time
+        .unwrap_or_else(sim::record::clock::wall_clock_ns);
+    if let Some(path) = &args.mcap {
+        sim::record::check_replaceable(path).map_err(|e| CliError(format!("--mcap: {e}")))?;
+    }
+    let (params, spec) = run_spec(&args)?;
     let bar = progress_bar(0, spec.controller.name(), args.progress);
     let result = run_one(&spec, &params, &mut |k, n| {
         bar.set_length(n as u64);

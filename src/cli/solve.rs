@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use mpc::{solve_case, SolveCase};
+use mpc::{solve_case, CaseResult, SolveCase};
 use ocp::{HessianMode, Settings};
 use serde::Serialize;
 
@@ -29,9 +29,12 @@ pub struct Args {
     vehicle: Option<PathBuf>,
 }
 
+/// `--hessian`: second derivatives of the dynamics exact, or dropped (Gauss–Newton).
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
-enum HessianArg {
+pub enum HessianArg {
+    /// Exact.
     Exact,
+    /// Dropped (Gauss–Newton).
     GaussNewton,
 }
 
@@ -40,6 +43,39 @@ enum HessianArg {
 enum OneOrMany<T> {
     One(T),
     Many(Vec<T>),
+}
+
+/// The solver's settings of `eompc solve`: the IPOPT fixtures' iteration limit (3 000) and the
+/// Hessian asked for.
+pub fn settings(hessian: HessianArg, verbose: bool) -> Settings {
+    Settings {
+        hessian: match hessian {
+            HessianArg::Exact => HessianMode::Exact,
+            HessianArg::GaussNewton => HessianMode::GaussNewton,
+        },
+        verbose,
+        max_iter: 3000,
+        ..Settings::default()
+    }
+}
+
+/// Solve each case cold on the controllers' model of `params`; an error names `label` (the
+/// case file) and the case's index.
+pub fn solve_cases(
+    cases: &[SolveCase],
+    params: &uuv::VehicleParams,
+    settings: Settings,
+    label: &str,
+) -> Result<Vec<CaseResult>, CliError> {
+    let model = uuv::Model::controller(params).map_err(|e| CliError(e.to_string()))?;
+    cases
+        .iter()
+        .enumerate()
+        .map(|(i, case)| {
+            solve_case(&model, case, settings.clone())
+                .map_err(|e| CliError(format!("{label} case {i}: {e}")))
+        })
+        .collect()
 }
 
 /// Run `eompc solve`.
@@ -69,22 +105,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
         v => (vec![parse(v, "object".into())?], false),
     };
     let params = super::load::vehicle_params(args.vehicle.as_deref())?;
-    let model = uuv::Model::controller(&params).map_err(|e| CliError(e.to_string()))?;
-    let settings = Settings {
-        hessian: match args.hessian {
-            HessianArg::Exact => HessianMode::Exact,
-            HessianArg::GaussNewton => HessianMode::GaussNewton,
-        },
-        verbose: args.verbose,
-        max_iter: 3000,
-        ..Settings::default()
-    };
-    let mut results = Vec::with_capacity(cases.len());
-    for (i, case) in cases.iter().enumerate() {
-        let r = solve_case(&model, case, settings.clone())
-            .map_err(|e| CliError(format!("{} case {i}: {e}", args.case.display())))?;
-        results.push(r);
-    }
+    let label = args.case.display().to_string();
+    let results = solve_cases(
+        &cases,
+        &params,
+        settings(args.hessian, args.verbose),
+        &label,
+    )?;
     if args.json {
         let out = if many {
             OneOrMany::Many(results)
