@@ -3,11 +3,12 @@
 on the same machine, interleaved; and CasADi's bench (../shared/peers/casadi/bench.py) beside
 `eompc bench solver` on its closed loop, when an interpreter with casadi is given.
 
-    python python/bench/overhead.py [--duration 423] [--short-duration 40] [--repeats 5]
+    python python/bench/overhead.py [--duration 423] [--short-duration 40] [--repeats 7]
         [--casadi-python PY] [--casadi-steps 300] [--out docs/measurements/python]
 
-Writes overhead.json in --out: the machine (lscpu's model name, cores), each figure's samples
-and medians. The goal (issue 13): overhead ≤ 5 % of a warm-started EO-MPC1 solve.
+Writes overhead.json in --out: the machine (lscpu's model name, cores), each figure's samples,
+medians and least values (the figures use the least of the repeats: on a shared machine other
+work only adds time). The goal (issue 13): overhead ≤ 5 % of a warm-started EO-MPC1 solve.
 """
 
 import argparse
@@ -103,7 +104,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=423.0, help="simulated time (s)")
     ap.add_argument("--short-duration", type=float, default=40.0, help="the short run (s)")
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--binary", default=str(ROOT / "target" / "release" / "eompc"))
     ap.add_argument("--casadi-python", default=None)
     ap.add_argument("--casadi-steps", type=int, default=300)
@@ -132,11 +133,13 @@ def main():
                 calls.append(call_us)
                 solves.append(solve_us)
     median = {k: statistics.median(v) for k, v in samples.items()}
+    # The least of the repeats: the machine is shared, and other work only ever adds time.
+    least = {k: min(v) for k, v in samples.items()}
     extra_steps = steps["full"] - steps["short"]
-    slope_us = {kind: (median[f"{kind}_full"] - median[f"{kind}_short"]) / extra_steps * 1e6
+    slope_us = {kind: (least[f"{kind}_full"] - least[f"{kind}_short"]) / extra_steps * 1e6
                 for kind in ("cli", "python_simulate", "python_loop")}
     solve_median_us = float(np.median(np.concatenate(solves)))
-    end_to_end_us = (median["python_loop_full"] - median["cli_full"]) / steps["full"] * 1e6
+    end_to_end_us = (least["python_loop_full"] - least["cli_full"]) / steps["full"] * 1e6
     per_step_us = slope_us["python_loop"] - slope_us["cli"]
     # What one Controller.step costs beyond its solve: the crossing, the arrays, the dict, and
     # the Rust step's own work outside the solver (sampling the reference): an upper bound.
@@ -156,6 +159,7 @@ def main():
         "repeats": args.repeats,
         "samples_s": samples,
         "median_s": median,
+        "least_s": least,
         "per_step_us": slope_us,
         "solve_time_median_us": solve_median_us,
         "cli_solve_time_median_us": metrics["solve_time_median_us"],
@@ -180,7 +184,7 @@ def main():
     args.out.mkdir(parents=True, exist_ok=True)
     path = args.out / "overhead.json"
     path.write_text(json.dumps(result, indent=1) + "\n")
-    keys = ["median_s", "per_step_us", "solve_time_median_us", "end_to_end_difference_per_step_us",
+    keys = ["least_s", "per_step_us", "solve_time_median_us", "end_to_end_difference_per_step_us",
             "per_step_overhead_us", "step_call_beyond_solve_us", "goal_met"]
     print(json.dumps({k: result[k] for k in keys}, indent=1))
     print("casadi:", json.dumps(casadi))
