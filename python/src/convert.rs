@@ -3,9 +3,8 @@
 //! the JSON of a case and the TOML literal of an override.
 
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyString, PyTuple};
 
 /// A 1-D float argument: a numpy array, a list or a tuple (converted to float64).
 pub type Vector<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
@@ -14,7 +13,7 @@ pub type Vector<'py> = PyArrayLike1<'py, f64, AllowTypeChange>;
 pub fn fixed<const N: usize>(value: &Vector<'_>, what: &str) -> PyResult<[f64; N]> {
     let view = value.as_array();
     if view.len() != N {
-        return Err(PyValueError::new_err(format!(
+        return Err(crate::error::message(format!(
             "{what} must have {N} elements, got {}",
             view.len()
         )));
@@ -95,9 +94,6 @@ pub fn to_json(obj: &Bound<'_, PyAny>) -> PyResult<serde_json::Value> {
     if let Ok(b) = obj.cast::<PyBool>() {
         return Ok(Value::Bool(b.is_true()));
     }
-    if obj.is_instance_of::<PyInt>() {
-        return Ok(Value::from(obj.extract::<i64>()?));
-    }
     if let Ok(s) = obj.cast::<PyString>() {
         return Ok(Value::String(s.extract::<String>()?));
     }
@@ -116,8 +112,13 @@ pub fn to_json(obj: &Bound<'_, PyAny>) -> PyResult<serde_json::Value> {
             .collect::<PyResult<Vec<_>>>()
             .map(Value::Array);
     }
-    if obj.hasattr("tolist")? {
-        return to_json(&obj.call_method0("tolist")?);
+    if !obj.is_instance_of::<PyFloat>() {
+        if let Ok(i) = obj.extract::<i64>() {
+            return Ok(Value::from(i)); // int, numpy integers
+        }
+        if obj.hasattr("tolist")? {
+            return to_json(&obj.call_method0("tolist")?); // numpy arrays
+        }
     }
     let x: f64 = obj.extract()?;
     Ok(serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number))
@@ -129,9 +130,6 @@ pub fn toml_literal(obj: &Bound<'_, PyAny>) -> PyResult<String> {
     if let Ok(b) = obj.cast::<PyBool>() {
         return Ok(b.is_true().to_string());
     }
-    if obj.is_instance_of::<PyInt>() {
-        return Ok(obj.extract::<i64>()?.to_string());
-    }
     if let Ok(s) = obj.cast::<PyString>() {
         return Ok(serde_json::Value::String(s.extract::<String>()?).to_string());
     }
@@ -142,6 +140,11 @@ pub fn toml_literal(obj: &Bound<'_, PyAny>) -> PyResult<String> {
             .map(toml_literal)
             .collect::<PyResult<Vec<_>>>()?;
         return Ok(format!("[{}]", parts.join(", ")));
+    }
+    if !obj.is_instance_of::<PyFloat>() {
+        if let Ok(i) = obj.extract::<i64>() {
+            return Ok(i.to_string()); // int, numpy integers
+        }
     }
     let x: f64 = obj.extract()?;
     Ok(number(x))

@@ -153,11 +153,11 @@ pub fn simulate<'py>(
         "start",
         start.map(|p| p.map(crate::convert::number).join(",")),
     );
-    let given_vehicle = vehicle.map(|v| v.cast::<Vehicle>().map(|v| v.get().clone()));
-    let given_vehicle = match given_vehicle {
-        Some(Ok(v)) => Some(v),
-        Some(Err(_)) => {
-            argv.path("vehicle", Some(vehicle.unwrap().extract()?));
+    // A `Vehicle` replaces the parameters the run would load; a path goes to `--vehicle`.
+    let given_vehicle = match vehicle.map(|v| (v, v.cast::<Vehicle>())) {
+        Some((_, Ok(v))) => Some(v.get().clone()),
+        Some((path, Err(_))) => {
+            argv.path("vehicle", Some(path.extract()?));
             None
         }
         None => None,

@@ -71,7 +71,7 @@ pub fn solve_case<'py>(
     };
     let settings = cli::solve::settings(hessian, false);
     let results = py
-        .detach(|| cli::solve::solve_cases(&cases, &params, settings, "case"))
+        .detach(|| cli::solve::solve_cases(&cases, &params, settings, "solve_case()"))
         .map_err(error::cli)?;
     if !many {
         return case_dict(py, &results[0]);

@@ -82,7 +82,8 @@ def test_solve_case_equals_eompc_solve(cli_json, root, tmp_path):
     # Against IPOPT's fixture: the same optimum (its objective to 1e-6 relative).
     ipopt = fixture["results"]["EO-MPC1"]["default"]["objective"]
     assert got["objective"] == pytest.approx(ipopt, rel=1e-6)
-    many = eompc.solve_case([case, case])
+    many = eompc.solve_case([case, {k: np.asarray(v) if isinstance(v, list) else v
+                                    for k, v in case.items()}])
     assert [m["objective"] for m in many] == [got["objective"]] * 2
 
 

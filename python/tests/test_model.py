@@ -79,12 +79,20 @@ def test_trajectory_samples(root):
 
 
 def test_controller_step_gives_a_command_and_diagnostics():
-    c = eompc.Controller("eo-mpc1", overrides={"solver.tol": 1e-6})
+    c = eompc.Controller("eo-mpc1", overrides={"solver.tol": 1e-6, "solver.max_iter": np.int64(50)})
     assert c.variant == "eo-mpc1" and c.interval_s == pytest.approx(0.2)
-    assert c.config["solver"]["tol"] == 1e-6
+    assert c.config["solver"]["tol"] == 1e-6 and c.config["solver"]["max_iter"] == 50
     state = eompc.Trajectory.preset().sample(0.0)
     state[6:] = 0
     thrust, d = c.step(state, 0.0)
     assert thrust.shape == (6,) and np.all(np.abs(thrust) <= 800)
     assert d["status"] == "solved" and d["iterations"] > 0 and d["solve_time_us"] > 0
     assert d["target"].shape == (12,)
+
+
+def test_controller_from_a_configuration_file(tmp_path):
+    # simulate --out writes every field of the configuration used as controller.toml.
+    eompc.simulate("eo-mpc2", duration=1, out=tmp_path, overrides={"solver.tol": 1e-7})
+    c = eompc.Controller(tmp_path / "controller.toml")
+    assert c.variant == "eo-mpc2"
+    assert c.config == eompc.Controller("eo-mpc2", overrides={"solver.tol": 1e-7}).config
