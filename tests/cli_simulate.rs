@@ -272,3 +272,41 @@ fn bad_vehicle_file_exit_2_naming_file_and_field() {
     assert!(String::from_utf8_lossy(&missing.stderr).contains("/nonexistent/v.toml"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn sensor_noise_from_the_command_line_reaches_the_run_and_bad_values_exit_2() {
+    let dir = temp_dir("sensor-noise");
+    let d = dir.to_str().unwrap();
+    let out = eompc(&[
+        "simulate",
+        "--controller",
+        "idle",
+        "--duration",
+        "1",
+        "--sensor-noise",
+        "0.1,0.01,0.02,0.003",
+        "--out",
+        d,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let run: toml::Table = std::fs::read_to_string(dir.join("run.toml"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    let noise = &run["scenario"]["plant"]["noise"];
+    assert_eq!(noise["position"].as_float(), Some(0.1));
+    assert_eq!(noise["angular_velocity"].as_float(), Some(0.003));
+    let _ = std::fs::remove_dir_all(&dir);
+    for bad in ["1,2", "1,2,-3,4", "loud"] {
+        let out = eompc(&["simulate", "--controller", "idle", "--sensor-noise", bad]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains("--sensor-noise"),
+            "{bad}"
+        );
+    }
+}

@@ -75,6 +75,53 @@ pub fn delay(s: &str) -> Result<sim::closed_loop::Delay, String> {
     s.parse()
 }
 
+/// `--sensor-noise`: `none`, `default` (the estimator's default measurement noise: what a
+/// USBL-aided INS and a DVL give at a pen) or four standard deviations `P,A,V,W` (position m,
+/// angles rad, linear velocity m/s, angular velocity rad/s), each finite and ≥ 0.
+pub fn sensor_noise(s: &str) -> Result<SensorNoiseArg, String> {
+    sensor_noise_values(s).map(SensorNoiseArg)
+}
+
+/// The value of `--sensor-noise`: four standard deviations, or none.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorNoiseArg(pub Option<[f64; 4]>);
+
+fn sensor_noise_values(s: &str) -> Result<Option<[f64; 4]>, String> {
+    match s.trim() {
+        "none" => Ok(None),
+        "default" => {
+            let m = estimate::EstimatorConfig::default().measurement;
+            Ok(Some([
+                m.position,
+                m.angle,
+                m.linear_velocity,
+                m.angular_velocity,
+            ]))
+        }
+        other => {
+            let parts: Vec<&str> = other.split(',').collect();
+            if parts.len() != 4 {
+                return Err(format!(
+                    "expected none, default or four standard deviations P,A,V,W, got '{other}'"
+                ));
+            }
+            let mut out = [0.0; 4];
+            for (o, p) in out.iter_mut().zip(&parts) {
+                *o = match p.trim().parse::<f64>() {
+                    Ok(v) if v.is_finite() && v >= 0.0 => v,
+                    _ => {
+                        return Err(format!(
+                            "'{}' is not a finite standard deviation ≥ 0",
+                            p.trim()
+                        ))
+                    }
+                };
+            }
+            Ok(Some(out))
+        }
+    }
+}
+
 /// The study's variants as command-line values: their slugs, with their summaries as help.
 fn variant_value(v: Variant) -> PossibleValue {
     PossibleValue::new(v.slug()).help(v.summary())

@@ -78,6 +78,11 @@ pub struct Args {
     /// Waypoint file (YAML or TOML) to follow instead of a preset.
     #[arg(long, value_name = "FILE")]
     pub waypoints: Option<PathBuf>,
+    /// Gaussian noise on what the controller measures: `none`, `default` (2 cm, 0.2°, 1 cm/s,
+    /// 0.1°/s — the estimator's default) or `P,A,V,W` standard deviations (m, rad, m/s, rad/s)
+    /// [default: the scenario's, else none].
+    #[arg(long, value_name = "NOISE", value_parser = parse::sensor_noise)]
+    pub sensor_noise: Option<parse::SensorNoiseArg>,
     /// Computation delay of each command: `none`, `measured` (the solve time) or seconds
     /// [default none].
     #[arg(long, value_name = "DELAY", value_parser = parse::delay)]
@@ -128,6 +133,16 @@ fn scenario(args: &Args) -> Result<Scenario, CliError> {
     }
     if let Some(v) = args.step {
         s.plant.step_s = v;
+    }
+    if let Some(parse::SensorNoiseArg(noise)) = args.sensor_noise {
+        let seed = s.plant.noise.map_or(1, |n| n.seed);
+        s.plant.noise = noise.map(|[p, a, v, w]| sim::plant::noise::SensorNoise {
+            seed,
+            position: p,
+            angle: a,
+            linear_velocity: v,
+            angular_velocity: w,
+        });
     }
     s.plant.thruster_lag &= !args.no_thruster_lag;
     s.plant.partial_submersion &= !args.no_partial_submersion;
