@@ -22,7 +22,9 @@ enum What {
 
 #[derive(clap::Args, Debug)]
 struct SolverArgs {
-    /// Variant(s) to run: CO-MPC1, EO-MPC1, EO-MPC2, EO-MPC3, or `all`.
+    /// Variant(s) to run: CO-MPC1, EO-MPC1, EO-MPC2, EO-MPC3, `all`, or EO-PF (the path
+    /// follower on the Blue Endeavour inspection from its start, the controllers' model as
+    /// the plant; of the options below only --steps, --json and --hessian apply to it).
     #[arg(long, default_value = "EO-MPC1")]
     variant: Vec<String>,
     /// Control steps (0.2 s each).
@@ -75,8 +77,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
 
 fn solver(a: SolverArgs) -> Result<(), CliError> {
     let mut variants = Vec::new();
+    let mut path_follower = false;
     for v in &a.variant {
-        if v.eq_ignore_ascii_case("all") {
+        if v.eq_ignore_ascii_case("eo-pf") {
+            path_follower = true;
+        } else if v.eq_ignore_ascii_case("all") {
             variants.extend(Variant::ALL);
         } else {
             variants.push(
@@ -98,6 +103,13 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
     let model = uuv::Model::controller(&params).map_err(|e| CliError(e.to_string()))?;
     let power = uuv::power::PowerModel::from_params(&params);
     let mut reports = Vec::new();
+    if path_follower {
+        let r = eo_pf(&a, &params)?;
+        if !a.json {
+            print_line(&r);
+        }
+        reports.push(r);
+    }
     for v in variants {
         let mut opts = BenchOptions::paper(v);
         opts.steps = a.steps;
@@ -124,13 +136,7 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         };
         let r = bench::run(&model, &power, &opts).map_err(|e| CliError(e.to_string()))?;
         if !a.json {
-            println!(
-                "{:8} median {:8.1} µs  p90 {:8.1}  p99 {:8.1}  max {:8.1}  it med {:4.1} max {:3}  fail {}  \
-                 [deriv {:.1} / fact {:.1} / ls {:.1} µs, memo hits {:.0} %]  E {:.3} Wh  final err {:.4} m",
-                r.variant, r.median_us, r.p90_us, r.p99_us, r.max_us, r.iterations_median, r.iterations_max,
-                r.failures, r.derivatives_median_us, r.factorization_median_us, r.line_search_median_us,
-                100.0 * r.interval_memo_hit_rate, r.energy_wh, r.final_position_error_m
-            );
+            print_line(&r);
         }
         reports.push(r);
     }
@@ -141,4 +147,38 @@ fn solver(a: SolverArgs) -> Result<(), CliError> {
         );
     }
     Ok(())
+}
+
+/// EO-PF on the Blue Endeavour inspection (its configuration with `--hessian`).
+fn eo_pf(a: &SolverArgs, params: &uuv::VehicleParams) -> Result<bench::BenchReport, CliError> {
+    let hessian = match a.hessian {
+        HessianArg::Exact => "exact",
+        HessianArg::GaussNewton => "gauss-newton",
+    };
+    let config = mpc::PathFollowerConfig::with_overrides(
+        mpc::path_follower::EO_PF_TOML,
+        "configs/controllers/eo-pf.toml",
+        &[format!("solver.hessian=\"{hessian}\"")],
+    )
+    .map_err(|e| CliError(e.to_string()))?;
+    let reference = sim::scenario::ReferenceSpec::Preset("blue-endeavour".into())
+        .load()
+        .map_err(|e| CliError(e.to_string()))?;
+    let traj = reference
+        .trajectory()
+        .ok_or_else(|| CliError("the preset is not a path".into()))?;
+    let geometry =
+        trajectory::PathGeometry::from_trajectory(traj).map_err(|e| CliError(e.to_string()))?;
+    mpc::bench_path::run_path_follower(params, config, geometry, a.steps)
+        .map_err(|e| CliError(e.to_string()))
+}
+
+fn print_line(r: &bench::BenchReport) {
+    println!(
+                "{:8} median {:8.1} µs  p90 {:8.1}  p99 {:8.1}  max {:8.1}  it med {:4.1} max {:3}  fail {}  \
+                 [deriv {:.1} / fact {:.1} / ls {:.1} µs, memo hits {:.0} %]  E {:.3} Wh  final err {:.4} m",
+                r.variant, r.median_us, r.p90_us, r.p99_us, r.max_us, r.iterations_median, r.iterations_max,
+                r.failures, r.derivatives_median_us, r.factorization_median_us, r.line_search_median_us,
+                100.0 * r.interval_memo_hit_rate, r.energy_wh, r.final_position_error_m
+            );
 }

@@ -209,33 +209,63 @@ pub fn run(
         + (x[1] - reference[1]).powi(2)
         + (x[2] - reference[2]).powi(2))
     .sqrt();
-    let sorted = |f: &dyn Fn(&BenchStep) -> f64| {
-        let mut v: Vec<f64> = records.iter().map(f).collect();
-        v.sort_by(|a, b| a.total_cmp(b));
-        v
+    let memo = {
+        let (lookups, hits) = mpc.nlp().interval_cache_stats();
+        hits as f64 / (lookups.max(1)) as f64
     };
-    let times = sorted(&|r| r.solve_us);
-    let iters = sorted(&|r| r.iterations as f64);
-    Ok(BenchReport {
-        variant: form.variant.name().to_string(),
-        steps: opts.steps,
-        median_us: quantile(&times, 0.5),
-        p90_us: quantile(&times, 0.9),
-        p99_us: quantile(&times, 0.99),
-        max_us: *times.last().unwrap_or(&f64::NAN),
-        iterations_median: quantile(&iters, 0.5),
-        iterations_max: iters.last().copied().unwrap_or(0.0) as usize,
-        failures: records.iter().filter(|r| !r.ok).count(),
-        derivatives_median_us: quantile(&sorted(&|r| r.derivatives_us), 0.5),
-        factorization_median_us: quantile(&sorted(&|r| r.factorization_us), 0.5),
-        line_search_median_us: quantile(&sorted(&|r| r.line_search_us), 0.5),
-        energy_wh: energy_j / 3600.0,
-        final_position_error_m,
-        wall_s,
-        interval_memo_hit_rate: {
-            let (lookups, hits) = mpc.nlp().interval_cache_stats();
-            hits as f64 / (lookups.max(1)) as f64
-        },
+    Ok(BenchReport::of_records(
+        form.variant.name(),
         records,
-    })
+        RunTotals {
+            energy_wh: energy_j / 3600.0,
+            final_position_error_m,
+            wall_s,
+            interval_memo_hit_rate: memo,
+        },
+    ))
+}
+
+/// What a bench run adds to its per-step records.
+#[derive(Clone, Copy, Debug)]
+pub struct RunTotals {
+    /// Thruster energy (Wh).
+    pub energy_wh: f64,
+    /// Position error at the end (m).
+    pub final_position_error_m: f64,
+    /// Wall time of the loop (s).
+    pub wall_s: f64,
+    /// Share of interval-derivative requests the memo answered (NaN without one).
+    pub interval_memo_hit_rate: f64,
+}
+
+impl BenchReport {
+    /// The summary of a run's per-step records (medians, quantiles, failures).
+    pub fn of_records(variant: &str, records: Vec<BenchStep>, totals: RunTotals) -> Self {
+        let sorted = |f: &dyn Fn(&BenchStep) -> f64| {
+            let mut v: Vec<f64> = records.iter().map(f).collect();
+            v.sort_by(|a, b| a.total_cmp(b));
+            v
+        };
+        let times = sorted(&|r| r.solve_us);
+        let iters = sorted(&|r| r.iterations as f64);
+        BenchReport {
+            variant: variant.to_string(),
+            steps: records.len(),
+            median_us: quantile(&times, 0.5),
+            p90_us: quantile(&times, 0.9),
+            p99_us: quantile(&times, 0.99),
+            max_us: *times.last().unwrap_or(&f64::NAN),
+            iterations_median: quantile(&iters, 0.5),
+            iterations_max: iters.last().copied().unwrap_or(0.0) as usize,
+            failures: records.iter().filter(|r| !r.ok).count(),
+            derivatives_median_us: quantile(&sorted(&|r| r.derivatives_us), 0.5),
+            factorization_median_us: quantile(&sorted(&|r| r.factorization_us), 0.5),
+            line_search_median_us: quantile(&sorted(&|r| r.line_search_us), 0.5),
+            energy_wh: totals.energy_wh,
+            final_position_error_m: totals.final_position_error_m,
+            wall_s: totals.wall_s,
+            interval_memo_hit_rate: totals.interval_memo_hit_rate,
+            records,
+        }
+    }
 }

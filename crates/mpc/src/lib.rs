@@ -6,6 +6,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod bench;
+pub mod bench_path;
 pub mod case;
 pub mod config;
 pub mod controller;

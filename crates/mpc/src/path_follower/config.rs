@@ -65,10 +65,17 @@ pub struct FollowerSolver {
     /// Exact dynamics Hessian or Gauss–Newton.
     #[serde(default = "exact")]
     pub hessian: ocp::HessianMode,
+    /// The barrier parameter a warm-started solve begins with (the solver's `mu_warm`).
+    #[serde(default = "mu_warm")]
+    pub mu_warm: f64,
 }
 
 fn exact() -> ocp::HessianMode {
     ocp::HessianMode::Exact
+}
+
+fn mu_warm() -> f64 {
+    ocp::Settings::default().mu_warm
 }
 
 /// What the follower's model knows of the sea.

@@ -100,6 +100,7 @@ impl PathFollower {
             tol: config.solver.tol,
             max_iter: config.solver.max_iter,
             hessian: config.solver.hessian,
+            mu_warm: config.solver.mu_warm,
             ..ocp::Settings::default()
         };
         let solver = Solver::new(&nlp, settings).map_err(MpcError::Setup)?;
@@ -203,7 +204,7 @@ impl PathFollower {
         let start = match (&self.last_good, self.has_solution) {
             (_, true) => {
                 self.solver.shift_stages();
-                Start::WarmPrimal
+                Start::WarmPrimalDual
             }
             // after a failure: the last good point, shifted by the steps since it was made
             (Some(good), false) if self.since_previous < n => {
