@@ -74,10 +74,7 @@ impl ProcessModel {
         dt: f64,
         substeps: usize,
     ) -> [f64; NZ] {
-        let h = dt / substeps as f64;
-        (0..substeps).fold(*z, |x, _| {
-            uuv::rk4::step_with(&x, h, |y| self.rates(y, thrust))
-        })
+        self.integrate(*z, thrust, dt, substeps)
     }
 
     /// [`ProcessModel::transition`] and its Jacobian ∂z⁺/∂z.
@@ -88,13 +85,24 @@ impl ProcessModel {
         dt: f64,
         substeps: usize,
     ) -> ([f64; NZ], Transition) {
-        let h = dt / substeps as f64;
         let seeded: [Dual<f64, NZ>; NZ] = core::array::from_fn(|i| Dual::variable(z[i], i));
-        let out = (0..substeps).fold(seeded, |x, _| {
-            uuv::rk4::step_with(&x, h, |y| self.rates(y, thrust))
-        });
+        let out = self.integrate(seeded, thrust, dt, substeps);
         let value = out.map(|d| d.re);
         let jac = Transition::from_fn(|r, c| out[r].eps[c]);
         (value, jac)
+    }
+
+    /// `substeps` RK4 steps of dt/substeps from z, in any scalar.
+    fn integrate<S: Real>(
+        &self,
+        z: [S; NZ],
+        thrust: &[f64; 6],
+        dt: f64,
+        substeps: usize,
+    ) -> [S; NZ] {
+        let h = dt / substeps as f64;
+        (0..substeps).fold(z, |x, _| {
+            uuv::rk4::step_with(&x, h, |y| self.rates(y, thrust))
+        })
     }
 }

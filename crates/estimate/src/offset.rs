@@ -36,14 +36,9 @@ impl EquivalentThrust {
         })
     }
 
-    /// The model it was built for.
-    pub fn model(&self) -> &Model {
-        &self.model
-    }
-
     /// f_d for an estimate (N per thruster); zero if anything is not finite.
-    pub fn of(&self, model: &Model, estimate: &Estimate) -> [f64; NU] {
-        let zeta = &estimate.state;
+    pub fn of(&self, estimate: &Estimate) -> [f64; NU] {
+        let (model, zeta) = (&self.model, &estimate.state);
         let still = model.state_derivative(zeta, &[0.0; NU], &[0.0; 3]);
         let moving = model.state_derivative(zeta, &[0.0; NU], &estimate.current_world);
         self.thrust_for(|i| moving[6 + i] - still[6 + i], estimate)
@@ -52,8 +47,10 @@ impl EquivalentThrust {
     /// The thrust that keeps the model at `target` (its twist held, ν̇ = 0) in the estimated
     /// sea: f_s = −(M⁻¹B_T)⁻¹ (h(ζ_d, 0; v̂_c) + M⁻¹b̂)_ν — the steady input of offset-free
     /// MPC's target calculation (Pannocchia & Bemporad), zero if not finite.
-    pub fn holding(&self, model: &Model, estimate: &Estimate, target: &[f64; NX]) -> [f64; NU] {
-        let h = model.state_derivative(target, &[0.0; NU], &estimate.current_world);
+    pub fn holding(&self, estimate: &Estimate, target: &[f64; NX]) -> [f64; NU] {
+        let h = self
+            .model
+            .state_derivative(target, &[0.0; NU], &estimate.current_world);
         self.thrust_for(|i| h[6 + i], estimate).map(|f| -f)
     }
 

@@ -170,7 +170,7 @@ fn equivalent_thrust_reproduces_the_disturbed_model() {
         bias_std: [0.0; 6],
         skipped_components: 0,
     };
-    let fd = EquivalentThrust::new(&m).unwrap().of(&m, &est);
+    let fd = EquivalentThrust::new(&m).unwrap().of(&est);
     let thrust = [100.0, 50.0, -20.0, 30.0, -60.0, 10.0];
     let shifted: [f64; 6] = core::array::from_fn(|j| thrust[j] + fd[j]);
     let still = m.state_derivative(&est.state, &shifted, &[0.0; 3]);

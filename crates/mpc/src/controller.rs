@@ -200,8 +200,8 @@ impl Controller {
         let last = self.last_command;
         let observation = self.sea.as_mut().map(|s| s.observe(measured, t, &last));
         let state = observation.map_or(*measured, |o| o.state);
-        if observation.is_some() {
-            let disturbance = observation.map(|o| o.disturbance_thrust);
+        if let Some(o) = &observation {
+            let disturbance = Some(o.disturbance_thrust);
             self.mpc.nlp_mut().set_disturbance_thrust(disturbance);
         }
         let mut sampler = std::mem::replace(&mut self.sampler, ReferenceSampler::EMPTY);

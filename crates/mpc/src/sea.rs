@@ -95,26 +95,18 @@ impl Sea {
         } else {
             *measured
         };
-        let model = self.model_of_estimate();
         Observation {
             state,
-            disturbance_thrust: self.equivalent.of(model, &estimate),
+            disturbance_thrust: self.equivalent.of(&estimate),
             estimate,
         }
-    }
-
-    fn model_of_estimate(&self) -> &Model {
-        self.equivalent.model()
     }
 
     /// The thrust that holds `target` in the estimated sea (none unless `input_target` and
     /// after an observation).
     pub fn holding_thrust(&self, target: &[f64; NX]) -> Option<[f64; NU]> {
         let estimate = self.latest.filter(|_| self.input_target)?;
-        Some(
-            self.equivalent
-                .holding(self.model_of_estimate(), &estimate, target),
-        )
+        Some(self.equivalent.holding(&estimate, target))
     }
 
     /// The estimate of the last observation.
@@ -128,5 +120,14 @@ impl Sea {
             ekf.reset();
         }
         self.latest = None;
+    }
+}
+
+/// The thrust a model integrates: f plus the disturbance's equivalent, if any (the NLPs'
+/// dynamics; their costs and constraints keep f).
+pub(crate) fn with_disturbance(f: &[f64; NU], disturbance: Option<&[f64; NU]>) -> [f64; NU] {
+    match disturbance {
+        None => *f,
+        Some(d) => core::array::from_fn(|j| f[j] + d[j]),
     }
 }

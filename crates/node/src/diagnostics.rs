@@ -112,9 +112,14 @@ pub fn cycle_status(report: &CycleReport<'_>) -> DiagnosticStatus {
         r.command.as_ref().map_or(0, |c| c.solver_deadlines_missed),
     );
     if let Some((v, sd)) = r.command.as_ref().and_then(|c| c.current_estimate) {
-        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-            s.push(&format!("current_estimate_{axis}_mps"), v[i]);
-            s.push(&format!("current_estimate_{axis}_std_mps"), sd[i]);
+        const KEYS: [(&str, &str); 3] = [
+            ("current_estimate_x_mps", "current_estimate_x_std_mps"),
+            ("current_estimate_y_mps", "current_estimate_y_std_mps"),
+            ("current_estimate_z_mps", "current_estimate_z_std_mps"),
+        ];
+        for (i, (value, std)) in KEYS.iter().enumerate() {
+            s.push(value, v[i]);
+            s.push(std, sd[i]);
         }
     }
     let c = &report.inputs.counts;

@@ -242,8 +242,14 @@ impl Model {
         current_world: &[f64; 3],
         submerged: f64,
     ) -> [S; 12] {
-        let mut xdot = self.unforced_derivative(zeta, current_world, submerged);
-        let acc = mat6_vec(&self.thrust_acceleration, thrust); // M⁻¹ B_T f_T (Eqs. 11, 14)
+        let xdot = self.unforced_derivative(zeta, current_world, submerged);
+        self.with_thrust(xdot, thrust)
+    }
+
+    /// h(ζ, 0) + [0; M⁻¹ B_T f_T] (Eqs. 11, 14).
+    #[inline(always)]
+    fn with_thrust<S: Real>(&self, mut xdot: [S; 12], thrust: &[S; 6]) -> [S; 12] {
+        let acc = mat6_vec(&self.thrust_acceleration, thrust);
         for i in 0..6 {
             xdot[6 + i] += acc[i];
         }
@@ -283,12 +289,8 @@ impl Model {
         let rot = att.rotation();
         let c = current_world;
         let current_body = build(|i| rot[0][i] * c[0] + rot[1][i] * c[1] + rot[2][i] * c[2]);
-        let mut xdot = self.unforced_with_current(zeta, &att, &rot, Some(current_body), 1.0);
-        let acc = mat6_vec(&self.thrust_acceleration, thrust);
-        for i in 0..6 {
-            xdot[6 + i] += acc[i];
-        }
-        xdot
+        let xdot = self.unforced_with_current(zeta, &att, &rot, Some(current_body), 1.0);
+        self.with_thrust(xdot, thrust)
     }
 
     /// h(ζ, 0) given the attitude, its rotation R_bᴵ and the current in the body frame

@@ -208,10 +208,10 @@ impl PathNlp {
     /// ζ and the thrust the model integrates: f plus the disturbance's equivalent.
     fn zeta_model_thrust(&self, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
         let (zeta, f) = Self::zeta_f(x, u);
-        match &self.disturbance_thrust {
-            None => (zeta, f),
-            Some(d) => (zeta, core::array::from_fn(|j| f[j] + d[j])),
-        }
+        (
+            zeta,
+            crate::sea::with_disturbance(&f, self.disturbance_thrust.as_ref()),
+        )
     }
 
     /// The estimated disturbance's equivalent thrust (N), added to f in the dynamics only

@@ -179,10 +179,7 @@ impl MpcNlp {
 
     /// The thrust the model integrates: f_T plus the disturbance's equivalent.
     fn model_thrust(&self, f: &[f64; NU]) -> [f64; NU] {
-        match &self.disturbance_thrust {
-            None => *f,
-            Some(d) => core::array::from_fn(|j| f[j] + d[j]),
-        }
+        crate::sea::with_disturbance(f, self.disturbance_thrust.as_ref())
     }
 
     /// Relax the bounds (Algorithm 5): positions by `state_factor`, thrust to `thrust_bound`.

@@ -46,6 +46,12 @@ const TAIL_NAMES: [&str; 19] = [
     "deadline_missed",
     "failure_action",
     "measurement",
+    CURRENT_ESTIMATE_NAMES[0],
+    CURRENT_ESTIMATE_NAMES[1],
+    CURRENT_ESTIMATE_NAMES[2],
+];
+/// The controller's current estimate (added after the first logs: absent reads as none).
+const CURRENT_ESTIMATE_NAMES: [&str; 3] = [
     "current_estimate_x_mps",
     "current_estimate_y_mps",
     "current_estimate_z_mps",
@@ -423,10 +429,9 @@ fn read_rows(path: &Path) -> Result<(Vec<LogRow>, EndState), String> {
                 .map_err(|e| format!("line {line}: {e}"))?,
             current_estimate_mps: {
                 let mut c = [f64::NAN; 3];
-                for (v, axis) in c.iter_mut().zip(["x", "y", "z"]) {
-                    let name = format!("current_estimate_{axis}_mps");
-                    if r.at.contains_key(name.as_str()) {
-                        *v = r.number(&name)?;
+                for (v, name) in c.iter_mut().zip(CURRENT_ESTIMATE_NAMES) {
+                    if r.at.contains_key(name) {
+                        *v = r.number(name)?;
                     }
                 }
                 c
