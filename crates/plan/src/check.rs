@@ -1,16 +1,10 @@
 //! A plan checked against the inspection limits without the solver: the distance of each
-//! planned position to the path (its own projection, found from the path alone), the speed
-//! over ground, the heading against the path's at the plan's progress point σ (which must lie
-//! within the corridor of the position and move only forward), roll and pitch, the thrusts,
-//! the duration, the end; and each stage re-integrated with the model from the planned state
-//! and thrust, so that the plan is a motion the model can make.
-//!
-//! The heading is judged at σ and not at the projection because the path turns on the spot
-//! (3.8 rad/m at the preset's corners): a vehicle that cuts a corner inside the corridor sees
-//! its projection jump around the corner, and a heading tied to the projection would have to
-//! turn instantly. Tied to a point that stays within the corridor and moves forward, the
-//! heading turns as the vehicle passes the corner — the study's yaw law along a path that may
-//! be cut by the corridor's width.
+//! planned position to the path and the heading against the path's, both at the position's own
+//! projection (found from the path alone, as a run's metrics find it), the speed over ground,
+//! the plan's progress point σ (which must stay within the corridor of the position and move
+//! only forward), roll and pitch, the thrusts, the duration, the end; and each stage
+//! re-integrated with the model from the planned state and thrust, so that the plan is a
+//! motion the model can make.
 
 use mpc::inspection::{InspectionLimits, Plan};
 use serde::Serialize;
@@ -24,7 +18,7 @@ pub struct PlanCheck {
     pub max_cross_track_m: f64,
     /// Largest speed over ground (m/s).
     pub max_ground_speed_mps: f64,
-    /// Largest heading error (degrees): |ψ − ψ_path(σ)| at the plan's progress point σ.
+    /// Largest heading error (degrees): |ψ − ψ_path| at the position's projection.
     pub max_heading_error_deg: f64,
     /// Largest distance from a planned position to its progress point P(σ) (m).
     pub max_progress_offset_m: f64,
@@ -117,6 +111,11 @@ pub fn check_plan(
             .sum::<f64>()
             .sqrt();
         c.max_cross_track_m = c.max_cross_track_m.max(d);
+        if k > 0 {
+            c.max_heading_error_deg = c
+                .max_heading_error_deg
+                .max((s[5] - q.yaw).abs().to_degrees());
+        }
         let speed = (s[6] * s[6] + s[7] * s[7] + s[8] * s[8]).sqrt();
         c.max_ground_speed_mps = c.max_ground_speed_mps.max(speed);
         if k > 0 {
@@ -127,9 +126,6 @@ pub fn check_plan(
                 .sum::<f64>()
                 .sqrt();
             c.max_progress_offset_m = c.max_progress_offset_m.max(offset);
-            c.max_heading_error_deg = c
-                .max_heading_error_deg
-                .max((s[5] - at.yaw).abs().to_degrees());
             c.max_progress_backstep_m = c.max_progress_backstep_m.max(plan.sigma[k - 1] - sigma);
         }
         c.max_roll_pitch_deg = c

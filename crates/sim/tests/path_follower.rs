@@ -48,9 +48,10 @@ fn eo_pf_covers_a_short_path_inside_the_limits() {
     let m = &result.metrics;
     let p = m.path.as_ref().expect("path metrics");
     assert!(p.completed, "{p:?}");
-    // 8 m at ≤ 0.28 m/s takes ≥ 28.6 s
+    // the path (7.46 m: the corner is blended) to within 0.1 m of its end at ≤ 0.28 m/s + 2 %
+    let shortest = (p.path_length_m - 0.1) / (0.28 * 1.02);
     assert!(
-        p.completion_time_s > 8.0 / 0.28 && p.completion_time_s < 45.0,
+        p.completion_time_s > shortest && p.completion_time_s < 45.0,
         "{p:?}"
     );
     assert!(p.cross_track_max_m < 0.5, "{p:?}");

@@ -44,22 +44,45 @@ impl UniformSpline {
         UniformSpline { h, y, m }
     }
 
-    /// Value, first and second derivative at σ; beyond the knots' span, the line of the end's
-    /// value and slope (C² there too: a natural spline has no curvature at its ends), so a
-    /// problem whose σ may overshoot the path's end stays smooth.
-    fn eval(&self, sigma: f64) -> [f64; 3] {
+    /// Value and first, second and third derivative at σ (the third constant on each knot
+    /// interval); beyond the knots' span, the line of the end's value and slope (C² there too:
+    /// a natural spline has no curvature at its ends), so a problem whose σ may overshoot the
+    /// path's end stays smooth.
+    fn eval(&self, sigma: f64) -> [f64; 4] {
         let n = self.y.len();
         let span = self.h * (n - 1) as f64;
         if sigma < 0.0 || sigma > span {
             let end = sigma.clamp(0.0, span);
-            let [v, d1, _] = self.eval_inside(end);
-            return [v + d1 * (sigma - end), d1, 0.0];
+            let [v, d1, _, _] = self.eval_inside(end);
+            return [v + d1 * (sigma - end), d1, 0.0, 0.0];
         }
         self.eval_inside(sigma)
     }
 
+    /// The largest |first derivative| over the knots' span (on each interval the derivative is
+    /// a parabola: its ends and its vertex).
+    fn max_abs_slope(&self) -> f64 {
+        let h = self.h;
+        (0..self.y.len() - 1)
+            .map(|i| {
+                let (m0, m1) = (self.m[i], self.m[i + 1]);
+                let s0 = i as f64 * h;
+                let mut best = self.eval_inside(s0)[1]
+                    .abs()
+                    .max(self.eval_inside(s0 + h)[1].abs());
+                if m0 != m1 {
+                    let t = m0 * h / (m0 - m1);
+                    if t > 0.0 && t < h {
+                        best = best.max(self.eval_inside(s0 + t)[1].abs());
+                    }
+                }
+                best
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// As [`UniformSpline::eval`] for σ in the knots' span.
-    fn eval_inside(&self, sigma: f64) -> [f64; 3] {
+    fn eval_inside(&self, sigma: f64) -> [f64; 4] {
         let n = self.y.len();
         let span = self.h * (n - 1) as f64;
         let s = sigma.clamp(0.0, span);
@@ -74,7 +97,7 @@ impl UniformSpline {
         let d1 = (-m0 * a * a + m1 * b * b) / (2.0 * h) - (y0 / h - m0 * h / 6.0)
             + (y1 / h - m1 * h / 6.0);
         let d2 = (m0 * a + m1 * b) / h;
-        [value, d1, d2]
+        [value, d1, d2, (m1 - m0) / h]
     }
 }
 
@@ -87,6 +110,8 @@ pub struct PathSample {
     pub tangent: [f64; 3],
     /// d²P/dσ² (1/m).
     pub curvature: [f64; 3],
+    /// d³P/dσ³ (1/m², constant between the spline's knots).
+    pub jerk: [f64; 3],
     /// ψ(σ) (rad, unwrapped along the path).
     pub yaw: f64,
     /// dψ/dσ (rad/m).
@@ -218,6 +243,11 @@ impl PathGeometry {
         self.length
     }
 
+    /// The largest |dψ/dσ| along the path (rad/m).
+    pub fn max_yaw_rate(&self) -> f64 {
+        self.channels[3].max_abs_slope()
+    }
+
     /// The path at σ (beyond [0, L], continued along the end's tangent and heading rate).
     pub fn at(&self, sigma: f64) -> PathSample {
         let [x, y, z, yaw] = self.channels.each_ref().map(|c| c.eval(sigma));
@@ -225,6 +255,7 @@ impl PathGeometry {
             position: [x[0], y[0], z[0]],
             tangent: [x[1], y[1], z[1]],
             curvature: [x[2], y[2], z[2]],
+            jerk: [x[3], y[3], z[3]],
             yaw: yaw[0],
             yaw_rate: yaw[1],
             yaw_curvature: yaw[2],

@@ -1,19 +1,54 @@
 //! The inspection limits as path constraints on a stage (ζ, σ), with exact first and second
 //! derivatives: the distance to the path point ‖p − P(σ)‖² ≤ d², the ground speed
 //! ‖R v‖² = ‖v‖² ≤ v_max² (R is a rotation), the heading ψ − ψ_path(σ) within the band; and
-//! the along-track lag (p − P(σ))·P′(σ), which a cost may penalise so that σ stays the
-//! vehicle's own progress (its projection on the path).
+//! the two rows that make σ the vehicle's projection on the path in the horizontal plane,
+//! where the path's heading turns, so that the heading row judges the heading against the
+//! path's at the projection, as every run's metrics judge it (subscript h: the x, y parts):
+//!
+//! - the horizontal lag (p − P(σ))_h·P′_h(σ) within ±[`LAG_TOLERANCE_M`] (the first-order
+//!   condition of the horizontal distance), and
+//! - (p − P(σ))_h·P″_h(σ) ≤ [`MAX_INSIDE`] (its second-order condition with a margin, on a
+//!   level path ½ d²‖(p − P)_h‖²/dσ² = 1 − (p − P)_h·P″_h ≥ 1 − MAX_INSIDE: a strict minimum).
+//!   Without it a vehicle may cut a corner whose radius r is below the corridor's width by
+//!   more than r, where its projection jumps around the corner and σ, which cannot jump, is
+//!   left at a point of zero lag that is no projection.
+//!
+//! Horizontal, because the heading turns only where the path turns in the horizontal plane: at
+//! the V of the preset's slopes (a 0.14 m vertical corner, the heading constant) 3-D rows
+//! made the vehicle keep within 7 cm of the path's inside and EO-PF's solves failed there, and
+//! a 3-D lag row alone lost the path there. The price: on a turn that is also a slope the
+//! horizontal projection and the 3-D one that the metrics use part by about the depth offset
+//! times the slope (the preset's 0.43 m turn at the end of a slope, t ≈ 394 s: up to 3° of
+//! heading in closed loop, 7° in the plan of a trimmed vehicle, which its check reports). The
+//! distance row is safe whatever σ is: the
+//! distance at σ is at least the distance at the projection. With the lag only penalised, σ
+//! was free to lag the vehicle: at the preset's 0.26 m corners the plan turned on the spot
+//! while σ swept the corner, 57° off the path's heading at its projection.
 
 use trajectory::{PathGeometry, PathSample};
 
 /// Rows of the corridor constraints, in this order.
-pub const ROWS: usize = 3;
+pub const ROWS: usize = 5;
 /// Row of ‖p − P(σ)‖².
 pub const DISTANCE: usize = 0;
 /// Row of ‖v‖².
 pub const SPEED: usize = 1;
 /// Row of ψ − ψ_path(σ).
 pub const HEADING: usize = 2;
+/// Row of the horizontal lag (p − P(σ))_h·P′_h(σ).
+pub const LAG: usize = 3;
+/// Row of (p − P(σ))_h·P″_h(σ).
+pub const INSIDE: usize = 4;
+
+/// How far σ may be from the vehicle's projection along the path (m): at the preset's sharpest
+/// corners (ψ′ = 3.8 rad/m) 1 mm of σ moves the path's heading by 0.2°. Narrower costs the
+/// interior-point solver iterations (it crawls along a boundary that close to an equality),
+/// wider costs the heading band its margin ([`super::path_nlp::enforced_heading_band`]).
+pub const LAG_TOLERANCE_M: f64 = 0.001;
+/// The largest (p − P(σ))_h·P″_h(σ): inside a level turn of radius r the vehicle keeps
+/// within r/2 of the path, where its projection is a strict local minimum of the distance and
+/// moves at most twice as fast as the vehicle.
+pub const MAX_INSIDE: f64 = 0.5;
 
 /// Where a stage keeps ζ and σ.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,7 +103,19 @@ impl CorridorPoint {
         z[idx.zeta + 5] - self.path.yaw
     }
 
-    /// The three rows g into `g`, and (if given) their Jacobian into `jac` (rows × nz,
+    /// The horizontal parts of p − P, P′, P″ and P‴.
+    fn horizontal(&self) -> [[f64; 3]; 4] {
+        let h = |v: &[f64; 3]| [v[0], v[1], 0.0];
+        let path = &self.path;
+        [
+            h(&self.offset),
+            h(&path.tangent),
+            h(&path.curvature),
+            h(&path.jerk),
+        ]
+    }
+
+    /// The [`ROWS`] rows g into `g`, and (if given) their Jacobian into `jac` (rows × nz,
     /// column-major, the other columns left as they are).
     pub fn constraints(
         &self,
@@ -81,17 +128,23 @@ impl CorridorPoint {
         g[DISTANCE] = self.distance2();
         g[SPEED] = dot(&v, &v);
         g[HEADING] = z[idx.zeta + 5] - self.path.yaw;
+        let [eh, th, ch, jh] = self.horizontal();
+        g[LAG] = dot(&eh, &th);
+        g[INSIDE] = dot(&eh, &ch);
         if let Some((jac, rows)) = jac {
-            let e = &self.offset;
-            let t = &self.path.tangent;
+            let (e, t) = (&self.offset, &self.path.tangent);
             let at = |row: usize, col: usize| col * rows + row;
             for i in 0..3 {
                 jac[at(DISTANCE, idx.zeta + i)] = 2.0 * e[i];
                 jac[at(SPEED, idx.zeta + 6 + i)] = 2.0 * v[i];
+                jac[at(LAG, idx.zeta + i)] = th[i];
+                jac[at(INSIDE, idx.zeta + i)] = ch[i];
             }
             jac[at(DISTANCE, idx.sigma)] = -2.0 * dot(e, t);
             jac[at(HEADING, idx.zeta + 5)] = 1.0;
             jac[at(HEADING, idx.sigma)] = -self.path.yaw_rate;
+            jac[at(LAG, idx.sigma)] = -dot(&th, &th) + dot(&eh, &ch);
+            jac[at(INSIDE, idx.sigma)] = -dot(&th, &ch) + dot(&eh, &jh);
         }
     }
 
@@ -113,6 +166,17 @@ impl CorridorPoint {
         hess[at(s, s)] += m[DISTANCE] * (2.0 * dot(t, t) - 2.0 * dot(e, c));
         // ψ − ψ_path(σ): σσ = −ψ″
         hess[at(s, s)] -= m[HEADING] * self.path.yaw_curvature;
+        // horizontal lag e_h·P′_h: pσ = P″_h, σσ = −3 P′_h·P″_h + e_h·P‴_h (P⁗ = 0 on a cubic
+        // spline); e_h·P″_h: pσ = P‴_h, σσ = −‖P″_h‖² − 2 P′_h·P‴_h
+        let [eh, th, ch, jh] = self.horizontal();
+        for i in 0..3 {
+            let p = idx.zeta + i;
+            let cross = m[LAG] * ch[i] + m[INSIDE] * jh[i];
+            hess[at(p, s)] += cross;
+            hess[at(s, p)] += cross;
+        }
+        hess[at(s, s)] += m[LAG] * (-3.0 * dot(&th, &ch) + dot(&eh, &jh));
+        hess[at(s, s)] -= m[INSIDE] * (dot(&ch, &ch) + 2.0 * dot(&th, &jh));
     }
 }
 

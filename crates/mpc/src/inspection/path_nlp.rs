@@ -37,9 +37,9 @@ pub const PROGRESS_RATE: usize = STATES + NU;
 /// How closely the plan ends at the path's end at rest: σ_N within this of L (m), ν_N within
 /// this of 0 (m/s, rad/s).
 pub const END_TOLERANCE: f64 = 0.01;
-/// The narrowest heading band the plan enforces as a constraint (rad): 2°. A band of 0 (the
-/// study's yaw law) is this inequality plus a penalty that keeps the heading near the path's
-/// ([`heading_weight`]), not an equality at every stage: the solver's exact equality rows are
+/// The narrowest heading band the plan keeps to at the vehicle's projection (rad): 2°. A band
+/// of 0 (the study's yaw law) is this inequality plus a penalty that keeps the heading near the
+/// path's ([`heading_weight`]), not an equality at every stage: the solver's exact equality rows are
 /// made for a few terminal rows (one Schur complement over all of them), and a near-equality
 /// inequality at every stage is a boundary an interior-point method can only crawl along.
 pub const MIN_HEADING_BAND: f64 = 2.0 * std::f64::consts::PI / 180.0;
@@ -106,6 +106,22 @@ pub struct PathNlp {
     /// The estimated disturbance as a thrust added to f in the dynamics (none: the model's
     /// own sea, `current`).
     disturbance_thrust: Option<[f64; NU]>,
+    /// The heading band the rows enforce at σ (rad): see [`enforced_heading_band`].
+    heading_band: f64,
+}
+
+/// The heading band to enforce at σ (rad) so that the heading is within `band` (at least
+/// [`MIN_HEADING_BAND`]) of the path's at the vehicle's projection: σ is within
+/// [`corridor::LAG_TOLERANCE_M`] of the projection along the path, over 1 − (p − P)·P″ ≥
+/// 1 − [`corridor::MAX_INSIDE`], so (to first order) the projection is within
+/// tolerance / (1 − MAX_INSIDE) of σ, where the path's heading moves by at most its largest
+/// rate times that. On the preset (3.8 rad/m, 1 mm) the margin is 0.44°; a path that turns
+/// faster than 2 rad/mm loses at most half the band to it (and the plan's check then says
+/// where the heading left the band).
+pub fn enforced_heading_band(band: f64, geometry: &PathGeometry) -> f64 {
+    let band = band.max(MIN_HEADING_BAND);
+    let reach = corridor::LAG_TOLERANCE_M / (1.0 - corridor::MAX_INSIDE);
+    (band - geometry.max_yaw_rate() * reach).max(0.5 * band)
 }
 
 impl PathNlp {
@@ -125,6 +141,7 @@ impl PathNlp {
         current: [f64; 3],
     ) -> PathNlp {
         let max_progress_rate = 2.0 * limits.max_ground_speed_mps + 0.5;
+        let heading_band = enforced_heading_band(limits.heading_band(), &geometry);
         PathNlp {
             model,
             geometry,
@@ -143,6 +160,7 @@ impl PathNlp {
             first_corridor: 1,
             guidance: None,
             disturbance_thrust: None,
+            heading_band,
         }
     }
 
@@ -351,13 +369,17 @@ impl OcpProblem for PathNlp {
     fn path_bounds(&self, _k: usize, lower: &mut [f64], upper: &mut [f64]) {
         let d = self.limits.cross_track_m;
         let v = self.limits.max_ground_speed_mps;
-        let band = self.limits.heading_band().max(MIN_HEADING_BAND);
+        let band = self.heading_band;
         lower[corridor::DISTANCE] = f64::NEG_INFINITY;
         upper[corridor::DISTANCE] = d * d;
         lower[corridor::SPEED] = f64::NEG_INFINITY;
         upper[corridor::SPEED] = v * v;
         lower[corridor::HEADING] = -band;
         upper[corridor::HEADING] = band;
+        lower[corridor::LAG] = -corridor::LAG_TOLERANCE_M;
+        upper[corridor::LAG] = corridor::LAG_TOLERANCE_M;
+        lower[corridor::INSIDE] = f64::NEG_INFINITY;
+        upper[corridor::INSIDE] = corridor::MAX_INSIDE;
     }
 
     fn dynamics(

@@ -2,8 +2,9 @@
 //! the plan's own problem ([`PathNlp`] with an open end) from the measured state and the
 //! vehicle's progress σ (its projection on the path, searched near the last one and never
 //! moving back), its progress drawn to a schedule — the plan's σ_plan(t + k h) when a plan is
-//! given, else the path at the speed cap from the start. Energy, corridor, speed, heading and attitude
-//! limits are the plan's, so what the closed loop spends can be set against the plan's bound.
+//! given, else the path at the speed cap from the start (reached in 5 s). Energy, corridor,
+//! speed, heading and attitude limits are the plan's, so what the closed loop spends can be
+//! set against the plan's bound.
 //!
 //! Failure handling says what it does: a failed solve sends the previous solution's next
 //! thrust (shifted by the steps since it was made) while it lasts, then zero, and starts the
@@ -29,6 +30,10 @@ use crate::sea::Sea;
 
 /// The iteration limit of a cold solve (the first, or after a failure outlasting the horizon).
 const COLD_ITERATIONS: usize = 300;
+
+/// The own schedule reaches the speed cap from rest in this time (s): 0.7 m of the preset's
+/// 117 m, 2.5 s of its 423 s budget.
+const RAMP_S: f64 = 5.0;
 
 /// How far around the last progress the projection looks (m).
 const PROJECTION_WINDOW_M: f64 = 2.0;
@@ -154,12 +159,21 @@ impl PathFollower {
     }
 
     /// σ* at time `t` (s since the start): the plan's schedule, else the path at the speed
-    /// cap from the start (the soonest finish).
+    /// cap from the start (the soonest finish), the cap reached from rest at a constant
+    /// acceleration in [`RAMP_S`]. Not at the cap from t = 0: a vehicle that starts at rest is
+    /// behind such a schedule from the first step and sprints to catch up, over the cap on
+    /// the plant.
     fn schedule(&self, t: f64) -> f64 {
         match &self.plan {
             Some(p) => p.sigma_at_time(t),
             None => {
-                (self.config.inspection.max_ground_speed_mps * t).clamp(0.0, self.geometry.length())
+                let v = self.config.inspection.max_ground_speed_mps;
+                let s = if t < RAMP_S {
+                    0.5 * v / RAMP_S * t * t
+                } else {
+                    v * (t - 0.5 * RAMP_S)
+                };
+                s.clamp(0.0, self.geometry.length())
             }
         }
     }
