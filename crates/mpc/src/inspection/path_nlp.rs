@@ -108,6 +108,20 @@ pub struct PathNlp {
     disturbance_thrust: Option<[f64; NU]>,
     /// The heading band the rows enforce at σ (rad): see [`enforced_heading_band`].
     heading_band: f64,
+    /// Which of the rows that hold σ to the vehicle's projection bind.
+    projection_rows: ProjectionRows,
+}
+
+/// Which of the rows that hold σ to the vehicle's projection bind (the others get infinite
+/// bounds: the problem's structure stays).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProjectionRows {
+    /// The lag and the inside-of-a-turn rows (the default).
+    Both,
+    /// The lag row only: σ a stationary point of the distance, not necessarily a minimum.
+    LagOnly,
+    /// Neither: σ free, its lag only penalised.
+    Neither,
 }
 
 /// The heading band to enforce at σ (rad) so that the heading is within `band` (at least
@@ -161,7 +175,13 @@ impl PathNlp {
             guidance: None,
             disturbance_thrust: None,
             heading_band,
+            projection_rows: ProjectionRows::Both,
         }
+    }
+
+    /// Which of the rows that hold σ to the vehicle's projection bind.
+    pub fn set_projection_rows(&mut self, rows: ProjectionRows) {
+        self.projection_rows = rows;
     }
 
     /// End the horizon anywhere, with the corridor's rows from stage `first_corridor` on (a
@@ -376,10 +396,15 @@ impl OcpProblem for PathNlp {
         upper[corridor::SPEED] = v * v;
         lower[corridor::HEADING] = -band;
         upper[corridor::HEADING] = band;
-        lower[corridor::LAG] = -corridor::LAG_TOLERANCE_M;
-        upper[corridor::LAG] = corridor::LAG_TOLERANCE_M;
+        let (lag, inside) = match self.projection_rows {
+            ProjectionRows::Both => (corridor::LAG_TOLERANCE_M, corridor::MAX_INSIDE),
+            ProjectionRows::LagOnly => (corridor::LAG_TOLERANCE_M, f64::INFINITY),
+            ProjectionRows::Neither => (f64::INFINITY, f64::INFINITY),
+        };
+        lower[corridor::LAG] = -lag;
+        upper[corridor::LAG] = lag;
         lower[corridor::INSIDE] = f64::NEG_INFINITY;
-        upper[corridor::INSIDE] = corridor::MAX_INSIDE;
+        upper[corridor::INSIDE] = inside;
     }
 
     fn dynamics(

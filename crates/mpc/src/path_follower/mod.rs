@@ -6,10 +6,12 @@
 //! speed, heading and attitude limits are the plan's, so what the closed loop spends can be
 //! set against the plan's bound.
 //!
-//! Failure handling says what it does: a failed solve sends the previous solution's next
-//! thrust (shifted by the steps since it was made) while it lasts, then zero, and starts the
-//! next solve cold; a non-finite measurement is never solved on. Every command is finite and
-//! within ±`inspection.thrust_bound_n`.
+//! Failure handling says what it does: a failed solve is tried again without the row that
+//! keeps the vehicle within half a turn's radius inside a corner, then also without the one
+//! that holds σ to its projection (the step is then logged as `bounds_relaxed`); if that
+//! fails too, the previous solution's next thrust (shifted by the steps since it was made) is
+//! sent while it lasts, then zero, and the next solve starts cold; a non-finite measurement is
+//! never solved on. Every command is finite and within ±`inspection.thrust_bound_n`.
 
 pub mod config;
 
@@ -23,7 +25,7 @@ use uuv::power::PowerModel;
 use uuv::{Model, VehicleParams, NU, NX};
 
 use crate::controller::{Command, CommandSource, Diagnostics, StepStatus};
-use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
+use crate::inspection::path_nlp::{ProjectionRows, INPUTS, SIGMA, THRUST};
 use crate::inspection::{Guidance, PathNlp, Plan};
 use crate::mpc_solver::MpcError;
 use crate::sea::Sea;
@@ -215,39 +217,25 @@ impl PathFollower {
                 weight: self.config.guidance.weight_w_per_m2,
             })),
         }
-        let start = match (&self.last_good, self.has_solution) {
-            (_, true) => {
-                self.solver.shift_stages();
-                Start::WarmPrimalDual
+        let mut info = self.attempt(measured, &targets, t);
+        let mut relaxed = false;
+        // A vehicle pushed inside a corner (by a current its model does not know) may be where
+        // the rows that hold σ to its projection cannot be met within the horizon's first
+        // stages while the corridor, the speed and the heading at σ can: try again without the
+        // inside-of-a-turn row, then without the lag row as well.
+        for rows in [ProjectionRows::LagOnly, ProjectionRows::Neither] {
+            if self.succeeded(&info) {
+                break;
             }
-            // after a failure: the last good point, shifted by the steps since it was made
-            (Some(good), false) if self.since_previous < n => {
-                self.solver.iterate_mut().clone_from(good);
-                for _ in 0..=self.since_previous {
-                    self.solver.shift_stages();
-                }
-                Start::WarmPrimal
-            }
-            _ => {
-                self.cold_guess(measured, &targets, t);
-                Start::Cold
-            }
-        };
-        // a cold start (the first, or after a long failure) may take more iterations
-        if start == Start::Cold {
-            let mut settings = self.solver.settings().clone();
-            settings.max_iter = COLD_ITERATIONS.max(self.config.solver.max_iter);
-            let _ = self.solver.set_settings(settings);
+            self.has_solution = false;
+            self.nlp.set_projection_rows(rows);
+            info = self.attempt(measured, &targets, t);
+            relaxed = true;
         }
-        let info = self.solver.solve(&self.nlp, start);
+        self.nlp.set_projection_rows(ProjectionRows::Both);
         self.targets = targets;
-        if start == Start::Cold {
-            let mut settings = self.solver.settings().clone();
-            settings.max_iter = self.config.solver.max_iter;
-            let _ = self.solver.set_settings(settings);
-        }
         let thrust: [f64; NU] = core::array::from_fn(|j| self.solver.input(0)[j]);
-        if !info.status.is_success() || !thrust.iter().all(|v| v.is_finite()) {
+        if !self.succeeded(&info) {
             self.has_solution = false;
             return self.fallback(
                 StepStatus::Failed,
@@ -269,7 +257,7 @@ impl PathFollower {
             self.previous.push(core::array::from_fn(|j| u[j]));
         }
         self.since_previous = 0;
-        self.command(
+        let mut command = self.command(
             thrust,
             CommandSource::Solution,
             StepStatus::Solved,
@@ -277,7 +265,52 @@ impl PathFollower {
             info.iterations,
             started,
             measured,
-        )
+        );
+        command.diagnostics.bounds_relaxed = relaxed;
+        command
+    }
+
+    /// Whether a solve succeeded with a finite first thrust.
+    fn succeeded(&self, info: &ocp::SolveInfo) -> bool {
+        info.status.is_success() && self.solver.input(0)[..NU].iter().all(|v| v.is_finite())
+    }
+
+    /// One solve from the best start there is: the previous solution shifted, else the last
+    /// good point shifted by the steps since it was made, else a cold guess (with more
+    /// iterations).
+    fn attempt(&mut self, measured: &[f64; NX], targets: &[f64], t: f64) -> ocp::SolveInfo {
+        let n = self.config.horizon.stages;
+        let start = match (&self.last_good, self.has_solution) {
+            (_, true) => {
+                self.solver.shift_stages();
+                Start::WarmPrimalDual
+            }
+            // after a failure: the last good point, shifted by the steps since it was made
+            (Some(good), false) if self.since_previous < n => {
+                self.solver.iterate_mut().clone_from(good);
+                for _ in 0..=self.since_previous {
+                    self.solver.shift_stages();
+                }
+                Start::WarmPrimal
+            }
+            _ => {
+                self.cold_guess(measured, targets, t);
+                Start::Cold
+            }
+        };
+        // a cold start (the first, or after a long failure) may take more iterations
+        if start == Start::Cold {
+            let mut settings = self.solver.settings().clone();
+            settings.max_iter = COLD_ITERATIONS.max(self.config.solver.max_iter);
+            let _ = self.solver.set_settings(settings);
+        }
+        let info = self.solver.solve(&self.nlp, start);
+        if start == Start::Cold {
+            let mut settings = self.solver.settings().clone();
+            settings.max_iter = self.config.solver.max_iter;
+            let _ = self.solver.set_settings(settings);
+        }
+        info
     }
 
     /// The first solve's starting point: the measured state held, σ on the schedule, the
