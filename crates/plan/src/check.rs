@@ -111,11 +111,6 @@ pub fn check_plan(
             .sum::<f64>()
             .sqrt();
         c.max_cross_track_m = c.max_cross_track_m.max(d);
-        if k > 0 {
-            c.max_heading_error_deg = c
-                .max_heading_error_deg
-                .max((s[5] - q.yaw).abs().to_degrees());
-        }
         let speed = (s[6] * s[6] + s[7] * s[7] + s[8] * s[8]).sqrt();
         c.max_ground_speed_mps = c.max_ground_speed_mps.max(speed);
         if k > 0 {
@@ -126,6 +121,9 @@ pub fn check_plan(
                 .sum::<f64>()
                 .sqrt();
             c.max_progress_offset_m = c.max_progress_offset_m.max(offset);
+            c.max_heading_error_deg = c
+                .max_heading_error_deg
+                .max((s[5] - q.yaw).abs().to_degrees());
             c.max_progress_backstep_m = c.max_progress_backstep_m.max(plan.sigma[k - 1] - sigma);
         }
         c.max_roll_pitch_deg = c
