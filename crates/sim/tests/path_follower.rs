@@ -101,3 +101,58 @@ fn bad_follower_settings_are_named() {
         assert!(e.contains(field), "{set}: {e}");
     }
 }
+
+/// A sharp corner (0.23 m blend) with the vehicle 0.95 of its radius inside it, at rest on the
+/// path's heading there: the inside-of-a-turn row (r/2) cannot be met within the horizon's
+/// first stages (at 0.7 r it can, and the solve needs no relaxing), so the follower solves
+/// again with the projection rows relaxed and says so, instead of failing.
+#[test]
+fn a_vehicle_inside_a_sharp_corner_gets_a_relaxed_solve_not_a_failure() {
+    const CORNER: &str = "inertial_frame_id: world
+waypoints:
+- point: [0.0, 0.0, -5.0]
+  max_forward_speed: 0.28
+- point: [1.5, 0.0, -5.0]
+  max_forward_speed: 0.28
+- point: [1.5, 0.6, -5.0]
+  max_forward_speed: 0.28
+- point: [1.5, 4.0, -5.0]
+  max_forward_speed: 0.28
+";
+    let dir = std::env::temp_dir().join(format!("eompc-pf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("corner.yaml");
+    std::fs::write(&file, CORNER).unwrap();
+    let traj = ReferenceSpec::Waypoints(file).load().unwrap();
+    let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
+    // the corner: the largest horizontal curvature
+    let sigma = (0..400)
+        .map(|i| i as f64 * 0.01)
+        .max_by(|a, b| {
+            let k = |s: f64| {
+                let c = geometry.at(s).curvature;
+                c[0].hypot(c[1])
+            };
+            k(*a).total_cmp(&k(*b))
+        })
+        .unwrap();
+    let at = geometry.at(sigma);
+    let c = at.curvature;
+    let kappa = c[0].hypot(c[1]);
+    assert!(1.0 / kappa < 0.3, "the corner's radius {}", 1.0 / kappa);
+    let mut x = [0.0; 12];
+    for i in 0..3 {
+        x[i] = at.position[i] + 0.95 * c[i] / (kappa * kappa);
+    }
+    x[5] = at.yaw;
+    let mut f =
+        PathFollower::new(config(), &VehicleParams::rexrov2().unwrap(), geometry, None).unwrap();
+    let command = f.step(&x, sigma / 0.28 + 2.5);
+    let d = &command.diagnostics;
+    assert_eq!(d.status, StepStatus::Solved, "{d:?}");
+    assert!(d.bounds_relaxed, "{d:?}");
+    assert!(command
+        .thrust
+        .iter()
+        .all(|v| v.is_finite() && v.abs() <= 800.0));
+}
