@@ -68,7 +68,7 @@ impl PlanCheck {
             self.max_heading_error_deg,
             limits
                 .heading_band()
-                .max(mpc::inspection::path_nlp::MIN_HEADING_BAND)
+                .max(mpc::inspection::heading::MIN_HEADING_BAND)
                 .to_degrees(),
         );
         over(

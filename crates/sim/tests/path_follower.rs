@@ -23,12 +23,17 @@ fn config() -> PathFollowerConfig {
     PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[]).unwrap()
 }
 
-/// The path as a file of its own for each test (`name`): the tests run in parallel.
+/// The L path as a file of its own for each test (`name`): the tests run in parallel.
 fn path_file(name: &str) -> std::path::PathBuf {
+    waypoint_file(name, PATH)
+}
+
+/// `waypoints` as a file of this test's own (`name`).
+fn waypoint_file(name: &str, waypoints: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("eompc-pf-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join(format!("{name}.yaml"));
-    std::fs::write(&file, PATH).unwrap();
+    std::fs::write(&file, waypoints).unwrap();
     file
 }
 
@@ -119,11 +124,9 @@ waypoints:
 - point: [1.5, 4.0, -5.0]
   max_forward_speed: 0.28
 ";
-    let dir = std::env::temp_dir().join(format!("eompc-pf-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("corner.yaml");
-    std::fs::write(&file, CORNER).unwrap();
-    let traj = ReferenceSpec::Waypoints(file).load().unwrap();
+    let traj = ReferenceSpec::Waypoints(waypoint_file("corner", CORNER))
+        .load()
+        .unwrap();
     let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
     // the corner: the largest horizontal curvature
     let sigma = (0..400)

@@ -43,12 +43,36 @@ pub const INSIDE: usize = 4;
 /// How far σ may be from the vehicle's projection along the path (m): at the preset's sharpest
 /// corners (ψ′ = 3.8 rad/m) 1 mm of σ moves the path's heading by 0.2°. Narrower costs the
 /// interior-point solver iterations (it crawls along a boundary that close to an equality),
-/// wider costs the heading band its margin ([`super::path_nlp::enforced_heading_band`]).
+/// wider costs the heading band its margin ([`super::heading::enforced_heading_band`]).
 pub const LAG_TOLERANCE_M: f64 = 0.001;
 /// The largest (p − P(σ))_h·P″_h(σ): inside a level turn of radius r the vehicle keeps
 /// within r/2 of the path, where its projection is a strict local minimum of the distance and
 /// moves at most twice as fast as the vehicle.
 pub const MAX_INSIDE: f64 = 0.5;
+
+/// Which of the rows that hold σ to the vehicle's projection bind (the others get infinite
+/// bounds: the problem's structure stays).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProjectionRows {
+    /// The lag and the inside-of-a-turn rows (the default).
+    Both,
+    /// The lag row only: σ a stationary point of the distance, not necessarily a minimum.
+    LagOnly,
+    /// Neither: σ free, its lag only penalised.
+    Neither,
+}
+
+impl ProjectionRows {
+    /// The lag row's tolerance (m) and the inside-of-a-turn row's upper bound: infinite for a
+    /// row that does not bind.
+    pub fn tolerances(self) -> (f64, f64) {
+        match self {
+            ProjectionRows::Both => (LAG_TOLERANCE_M, MAX_INSIDE),
+            ProjectionRows::LagOnly => (LAG_TOLERANCE_M, f64::INFINITY),
+            ProjectionRows::Neither => (f64::INFINITY, f64::INFINITY),
+        }
+    }
+}
 
 /// Where a stage keeps ζ and σ.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

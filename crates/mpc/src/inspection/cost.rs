@@ -8,7 +8,8 @@ use trajectory::PathGeometry;
 use uuv::power::PowerModel;
 use uuv::{Model, NX};
 
-use super::path_nlp::{heading_weight, Regularisation};
+use super::heading::heading_weight;
+use super::path_nlp::Regularisation;
 use super::{InspectionLimits, PathNlp, ThrusterPower};
 
 /// The cost's smoothing and regularisation (`[cost]` of `configs/plan.toml` and

@@ -6,6 +6,7 @@
 pub mod corridor;
 pub mod cost;
 pub mod energy;
+pub mod heading;
 pub mod limits;
 pub mod path_nlp;
 pub mod plan;

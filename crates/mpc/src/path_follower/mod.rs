@@ -25,7 +25,8 @@ use uuv::power::PowerModel;
 use uuv::{Model, VehicleParams, NU, NX};
 
 use crate::controller::{Command, CommandSource, Diagnostics, StepStatus};
-use crate::inspection::path_nlp::{ProjectionRows, INPUTS, SIGMA, THRUST};
+use crate::inspection::corridor::ProjectionRows;
+use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
 use crate::inspection::{Guidance, PathNlp, Plan};
 use crate::mpc_solver::MpcError;
 use crate::sea::Sea;
