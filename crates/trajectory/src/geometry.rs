@@ -265,11 +265,25 @@ impl PathGeometry {
     /// The σ within `window` m of `near` whose path point is closest to `p` (a golden-section
     /// search refined from a coarse scan, so a nearby loop of the path is not confused).
     pub fn project(&self, p: &[f64; 3], near: f64, window: f64) -> f64 {
+        self.project_weighted(p, near, window, 1.0)
+    }
+
+    /// As [`PathGeometry::project`], closest in the horizontal plane: the σ where the
+    /// horizontal lag (p − P(σ))_h·P′_h(σ) is zero, the depth weighted by
+    /// [`VERTICAL_WEIGHT`] only to keep the point defined where the path is vertical (there
+    /// the horizontal lag is (p − P)_z·P′_z·[`VERTICAL_WEIGHT`], at most 0.1 mm m⁻¹ of depth
+    /// offset). On a slope it parts from the 3-D projection by about the depth offset times
+    /// the slope's tangent.
+    pub fn project_horizontal(&self, p: &[f64; 3], near: f64, window: f64) -> f64 {
+        self.project_weighted(p, near, window, VERTICAL_WEIGHT)
+    }
+
+    fn project_weighted(&self, p: &[f64; 3], near: f64, window: f64, wz: f64) -> f64 {
         let lo = (near - window).max(0.0);
         let hi = (near + window).min(self.length);
         let d2 = |s: f64| {
             let q = self.at(s).position;
-            (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>()
+            (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + wz * (p[2] - q[2]).powi(2)
         };
         let steps = 64;
         let mut best = lo;
@@ -293,6 +307,9 @@ impl PathGeometry {
         0.5 * (a + b)
     }
 }
+
+/// The depth's weight in [`PathGeometry::project_horizontal`]'s distance.
+pub const VERTICAL_WEIGHT: f64 = 1e-4;
 
 fn distance(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()

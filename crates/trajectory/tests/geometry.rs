@@ -39,3 +39,43 @@ fn the_largest_heading_rate_bounds_a_dense_scan() {
     assert!(max >= scanned - 1e-12, "{max} < {scanned}");
     assert!(max <= scanned * (1.0 + 1e-3), "{max} ≫ {scanned}");
 }
+
+/// The horizontal lag (p − P(σ))_h·P′_h(σ), the row that holds EO-PF's σ.
+fn horizontal_lag(g: &PathGeometry, p: &[f64; 3], s: f64) -> f64 {
+    let a = g.at(s);
+    (0..2).map(|i| (p[i] - a.position[i]) * a.tangent[i]).sum()
+}
+
+#[test]
+fn the_horizontal_projection_zeroes_the_horizontal_lag_where_the_3d_one_does_not() {
+    let g = preset();
+    let (mut worst_lag, mut slope_gap, mut level_gap) = (0.0f64, 0.0f64, 0.0f64);
+    for i in 0..400 {
+        let s = 0.5 + i as f64 * (g.length() - 1.0) / 400.0;
+        let a = g.at(s);
+        let h = a.tangent[0].hypot(a.tangent[1]);
+        if h < 0.2 {
+            continue;
+        }
+        // 0.3 m below the path and 0.2 m to its left in the horizontal plane
+        let n = [-a.tangent[1] / h, a.tangent[0] / h];
+        let p = [
+            a.position[0] + 0.2 * n[0],
+            a.position[1] + 0.2 * n[1],
+            a.position[2] - 0.3,
+        ];
+        let (sh, s3) = (g.project_horizontal(&p, s, 1.0), g.project(&p, s, 1.0));
+        worst_lag = worst_lag.max(horizontal_lag(&g, &p, sh).abs());
+        if a.tangent[2].abs() > 0.5 {
+            slope_gap = slope_gap.max((sh - s3).abs());
+        } else if a.tangent[2].abs() < 1e-3 && a.yaw_rate.abs() < 1e-3 {
+            level_gap = level_gap.max((sh - s3).abs());
+        }
+    }
+    // far inside the lag row's 1 mm
+    assert!(worst_lag < 1e-4, "horizontal lag {worst_lag} m at the horizontal projection");
+    // on the preset's steep slopes a 0.3 m depth offset parts the two by decimetres ...
+    assert!(slope_gap > 0.05, "the projections part by only {slope_gap} m on a slope");
+    // ... where it is (nearly) level they agree: by about the offset times the slope, < 0.3 mm
+    assert!(level_gap < 3e-4, "the projections part by {level_gap} m on the level");
+}

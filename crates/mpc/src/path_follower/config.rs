@@ -68,6 +68,9 @@ pub struct FollowerSolver {
     /// The barrier parameter a warm-started solve begins with (the solver's `mu_warm`).
     #[serde(default = "mu_warm")]
     pub mu_warm: f64,
+    /// Print every solve's iteration log to standard error (the solver's `verbose`).
+    #[serde(default)]
+    pub verbose: bool,
 }
 
 fn exact() -> ocp::HessianMode {

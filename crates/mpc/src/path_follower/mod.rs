@@ -1,10 +1,10 @@
-//! EO-PF, the energy-optimal path follower: at each control instant, a receding horizon of
-//! the plan's own problem ([`PathNlp`] with an open end) from the measured state and the
-//! vehicle's progress σ (its projection on the path, searched near the last one and never
-//! moving back), its progress drawn to a schedule — the plan's σ_plan(t + k h) when a plan is
-//! given, else the path at the speed cap from the start (reached in 5 s). Energy, corridor,
-//! speed, heading and attitude limits are the plan's, so what the closed loop spends can be
-//! set against the plan's bound.
+//! EO-PF, the energy-optimal path follower: at each control instant, a receding horizon of the
+//! plan's own problem ([`PathNlp`] with an open end) from the measured state and the vehicle's
+//! progress σ (its projection on the path in the horizontal plane, as the rows that hold the
+//! horizon's σ define it, searched near the last one and never moving back), its progress drawn
+//! to a schedule — the plan's σ_plan(t + k h) when a plan is given, else the path at the speed
+//! cap from the start (reached in 5 s). Energy, corridor, speed, heading and attitude limits are
+//! the plan's, so what the closed loop spends can be set against the plan's bound.
 //!
 //! Failure handling says what it does: a failed solve is tried again without the row that
 //! keeps the vehicle within half a turn's radius inside a corner, then also without the one
@@ -109,6 +109,7 @@ impl PathFollower {
             max_iter: config.solver.max_iter,
             hessian: config.solver.hessian,
             mu_warm: config.solver.mu_warm,
+            verbose: config.solver.verbose,
             ..ocp::Settings::default()
         };
         let solver = Solver::new(&nlp, settings).map_err(MpcError::Setup)?;
@@ -204,7 +205,7 @@ impl PathFollower {
         let p = [measured[0], measured[1], measured[2]];
         self.sigma = self
             .geometry
-            .project(&p, self.sigma, PROJECTION_WINDOW_M)
+            .project_horizontal(&p, self.sigma, PROJECTION_WINDOW_M)
             .max(self.sigma);
         let (n, h) = (self.config.horizon.stages, self.config.horizon.stage_s);
         let mut targets = std::mem::take(&mut self.targets);
