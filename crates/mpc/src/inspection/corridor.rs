@@ -1,6 +1,6 @@
 //! The inspection limits as path constraints on a stage (ζ, σ), with exact first and second
 //! derivatives: the distance to the path point ‖p − P(σ)‖² ≤ d², the ground speed
-//! ‖R v‖² = ‖v‖² ≤ v_max² (R is a rotation), the heading ψ − ψ_path(σ) within the band; and
+//! ‖R v‖² = ‖v‖² ≤ v_max² (R is a rotation), the heading ψ − ψ_path(s) within the band; and
 //! the two rows that make σ the vehicle's projection on the path in the horizontal plane,
 //! where the path's heading turns, so that the heading row judges the heading against the
 //! path's at the projection, as every run's metrics judge it (subscript h: the x, y parts):
@@ -16,14 +16,15 @@
 //! Horizontal, because the heading turns only where the path turns in the horizontal plane: at
 //! the V of the preset's slopes (a 0.14 m vertical corner, the heading constant) 3-D rows
 //! made the vehicle keep within 7 cm of the path's inside and EO-PF's solves failed there, and
-//! a 3-D lag row alone lost the path there. The price: on a turn that is also a slope the
-//! horizontal projection and the 3-D one that the metrics use part by about the depth offset
-//! times the slope (the preset's 0.43 m turn at the end of a slope, t ≈ 394 s: up to 3° of
-//! heading in closed loop, 7° in the plan of a trimmed vehicle, which its check reports). The
-//! distance row is safe whatever σ is: the
-//! distance at σ is at least the distance at the projection. With the lag only penalised, σ
-//! was free to lag the vehicle: at the preset's 0.26 m corners the plan turned on the spot
-//! while σ swept the corner, 57° off the path's heading at its projection.
+//! a 3-D lag row alone lost the path there. On a turn that is also a slope the horizontal
+//! projection and the 3-D one that the metrics use part by about the depth offset times the
+//! slope, so the heading row takes the path's heading at s = σ + (p − P(σ))·P′(σ), the 3-D
+//! projection to first order (with the path's heading at σ, the preset's 0.43 m turn at the end
+//! of a slope, t ≈ 394 s, was up to 3° over the band in closed loop and 5° in the plan of a
+//! trimmed vehicle). The distance row is safe whatever σ is: the distance at σ is at least the
+//! distance at the projection. With the lag only penalised, σ was free to lag the vehicle: at
+//! the preset's 0.26 m corners the plan turned on the spot while σ swept the corner, 57° off
+//! the path's heading at its projection.
 
 use trajectory::{PathGeometry, PathSample};
 
@@ -33,7 +34,7 @@ pub const ROWS: usize = 5;
 pub const DISTANCE: usize = 0;
 /// Row of ‖v‖².
 pub const SPEED: usize = 1;
-/// Row of ψ − ψ_path(σ).
+/// Row of ψ − ψ_path(s), s = σ + (p − P(σ))·P′(σ).
 pub const HEADING: usize = 2;
 /// Row of the horizontal lag (p − P(σ))_h·P′_h(σ).
 pub const LAG: usize = 3;
@@ -90,6 +91,10 @@ pub struct CorridorPoint {
     pub path: PathSample,
     /// p − P(σ).
     pub offset: [f64; 3],
+    /// The path at s = σ + (p − P(σ))·P′(σ), the 3-D projection to first order (σ has zero
+    /// horizontal lag, so s − σ is about the depth offset times the slope): the heading row
+    /// judges the heading against the path's there, where the runs' metrics judge it.
+    pub heading: PathSample,
 }
 
 impl CorridorPoint {
@@ -97,7 +102,12 @@ impl CorridorPoint {
     pub fn at(geometry: &PathGeometry, idx: StageIndex, z: &[f64]) -> CorridorPoint {
         let path = geometry.at(z[idx.sigma]);
         let offset = core::array::from_fn(|i| z[idx.zeta + i] - path.position[i]);
-        CorridorPoint { path, offset }
+        let heading = geometry.at(z[idx.sigma] + dot(&offset, &path.tangent));
+        CorridorPoint {
+            path,
+            offset,
+            heading,
+        }
     }
 
     /// ‖p − P(σ)‖².
@@ -127,6 +137,13 @@ impl CorridorPoint {
         z[idx.zeta + 5] - self.path.yaw
     }
 
+    /// ∂s/∂p (= P′) and ∂s/∂σ (= 1 − P′·P′ + (p − P)·P″) of the heading row's path point
+    /// s = σ + (p − P(σ))·P′(σ).
+    fn heading_point_gradient(&self) -> ([f64; 3], f64) {
+        let (dp, dsigma) = self.lag_gradient();
+        (dp, 1.0 + dsigma)
+    }
+
     /// The horizontal parts of p − P, P′, P″ and P‴.
     fn horizontal(&self) -> [[f64; 3]; 4] {
         let h = |v: &[f64; 3]| [v[0], v[1], 0.0];
@@ -151,22 +168,25 @@ impl CorridorPoint {
         let v = [z[idx.zeta + 6], z[idx.zeta + 7], z[idx.zeta + 8]];
         g[DISTANCE] = self.distance2();
         g[SPEED] = dot(&v, &v);
-        g[HEADING] = z[idx.zeta + 5] - self.path.yaw;
+        g[HEADING] = z[idx.zeta + 5] - self.heading.yaw;
         let [eh, th, ch, jh] = self.horizontal();
         g[LAG] = dot(&eh, &th);
         g[INSIDE] = dot(&eh, &ch);
         if let Some((jac, rows)) = jac {
             let (e, t) = (&self.offset, &self.path.tangent);
             let at = |row: usize, col: usize| col * rows + row;
+            let (ds_dp, ds_dsigma) = self.heading_point_gradient();
+            let yaw_rate = self.heading.yaw_rate;
             for i in 0..3 {
                 jac[at(DISTANCE, idx.zeta + i)] = 2.0 * e[i];
                 jac[at(SPEED, idx.zeta + 6 + i)] = 2.0 * v[i];
+                jac[at(HEADING, idx.zeta + i)] = -yaw_rate * ds_dp[i];
                 jac[at(LAG, idx.zeta + i)] = th[i];
                 jac[at(INSIDE, idx.zeta + i)] = ch[i];
             }
             jac[at(DISTANCE, idx.sigma)] = -2.0 * dot(e, t);
             jac[at(HEADING, idx.zeta + 5)] = 1.0;
-            jac[at(HEADING, idx.sigma)] = -self.path.yaw_rate;
+            jac[at(HEADING, idx.sigma)] = -yaw_rate * ds_dsigma;
             jac[at(LAG, idx.sigma)] = -dot(&th, &th) + dot(&eh, &ch);
             jac[at(INSIDE, idx.sigma)] = -dot(&th, &ch) + dot(&eh, &jh);
         }
@@ -188,8 +208,24 @@ impl CorridorPoint {
             hess[at(q, q)] += 2.0 * m[SPEED];
         }
         hess[at(s, s)] += m[DISTANCE] * (2.0 * dot(t, t) - 2.0 * dot(e, c));
-        // ψ − ψ_path(σ): σσ = −ψ″
-        hess[at(s, s)] -= m[HEADING] * self.path.yaw_curvature;
+        // ψ − ψ_path(s(p, σ)): −ψ″(s) ∇s ∇sᵀ − ψ′(s) ∇²s, with s = σ + e·P′: ∇²s has
+        // pσ = P″ and σσ = −3 P′·P″ + e·P‴ (pp = 0)
+        let (ds_dp, ds_dsigma) = self.heading_point_gradient();
+        let (y1, y2) = (self.heading.yaw_rate, self.heading.yaw_curvature);
+        let grad = [ds_dp[0], ds_dp[1], ds_dp[2], ds_dsigma];
+        let var = |a: usize| if a < 3 { idx.zeta + a } else { s };
+        for a in 0..4 {
+            for b in 0..4 {
+                hess[at(var(a), var(b))] -= m[HEADING] * y2 * grad[a] * grad[b];
+            }
+        }
+        let jerk = &self.path.jerk;
+        for i in 0..3 {
+            let p = idx.zeta + i;
+            hess[at(p, s)] -= m[HEADING] * y1 * c[i];
+            hess[at(s, p)] -= m[HEADING] * y1 * c[i];
+        }
+        hess[at(s, s)] -= m[HEADING] * y1 * (-3.0 * dot(t, c) + dot(e, jerk));
         // horizontal lag e_h·P′_h: pσ = P″_h, σσ = −3 P′_h·P″_h + e_h·P‴_h (P⁗ = 0 on a cubic
         // spline); e_h·P″_h: pσ = P‴_h, σσ = −‖P″_h‖² − 2 P′_h·P‴_h
         let [eh, th, ch, jh] = self.horizontal();
