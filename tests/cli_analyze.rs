@@ -1,4 +1,5 @@
-//! `eompc analyze convexity`: the §4.1 test on the RexROV 2 B_T, as text and as one JSON object.
+//! `eompc analyze convexity`: the §4.1 test on the RexROV 2 B_T, as text and as one JSON object;
+//! `eompc analyze levers` refuses a bad step before planning.
 
 use serde_json::Value;
 use std::process::{Command, Output};
@@ -55,4 +56,24 @@ fn text_says_the_power_is_non_convex_and_a_bad_vehicle_file_is_named() {
     assert!(String::from_utf8(out.stderr)
         .unwrap()
         .contains("/nonexistent/vehicle.toml"));
+}
+
+/// `eompc analyze levers` checks every step's limits before its first plan (each takes
+/// 15–60 s): a bad one exits 2, naming the field.
+#[test]
+fn a_bad_lever_step_exits_2_naming_the_field_before_planning() {
+    for (args, field) in [
+        (&["--speed-cap", "-1"][..], "max_ground_speed_mps"),
+        (&["--band", "200"][..], "heading_band_deg"),
+        (&["--current", "-1"][..], "--current"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_eompc"))
+            .args(["analyze", "levers"])
+            .args(args)
+            .output()
+            .expect("eompc runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(field), "{args:?}: {err}");
+    }
 }

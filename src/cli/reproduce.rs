@@ -135,24 +135,35 @@ fn beyond_section(
         .map(|r| (r.current_mps(), &r.metrics))
         .collect();
     let mut bounds = Vec::new();
+    let mut levers = None;
     let whole = args.duration.is_none();
     if whole && followers.iter().any(|r| r.current_mps() == 0.0) {
+        // the lever table's second step is the plan with the study's limits: the bound
         let config = super::plan::plan_config(None, &[])?;
         let reference = followers[0].spec.scenario.reference.clone();
         let (mission, _) = super::plan::mission(&config, &reference, params.clone(), [0.0, 90.0])?;
-        let out = plan::plan(&config, &mission).map_err(|e| CliError(e.to_string()))?;
-        let s = &out.solved;
+        let rows = plan::levers::levers(&config, &mission, &plan::levers::LeverSteps::default())
+            .map_err(|e| CliError(e.to_string()))?;
+        let s = &rows[1];
         bounds.push(report::study::beyond::PlanBound {
             current_mps: 0.0,
             energy_wh: s.energy_wh,
             duration_s: s.duration_s,
-            status: format!("{:?}", s.info.status),
-            kkt_residual: s
-                .kkt
-                .stationarity_relative
-                .max(s.kkt.primal)
-                .max(s.kkt.complementarity),
+            status: s.status.clone(),
+            kkt_residual: s.kkt_residual,
         });
+        let baseline = co
+            .iter()
+            .find(|(c, _)| *c == 0.0)
+            .and_then(|(_, m)| m.path.as_ref().filter(|p| p.completed))
+            .map(|p| ("CO-MPC1 at 0 m/s", p.energy_to_completion_wh));
+        levers = Some(format!(
+            "### The levers, one at a time (plans at 0 m/s)\n\n\
+             Each step is `eompc plan` with the step before's limits and one more freedom \
+             (`eompc analyze levers` prints the same table); the energies are the plans' bounds \
+             on the controllers' model, not closed-loop runs.\n\n{}",
+            plan::levers::lever_markdown(&rows, baseline)
+        ));
     }
     let note = if whole {
         "not planned here: a plan in a current takes minutes, `eompc plan --current`"
@@ -163,9 +174,12 @@ fn beyond_section(
         Some(ControllerSpec::PathFollower(f)) => f.config.inspection.cross_track_m,
         _ => f64::INFINITY,
     };
-    Ok(report::study::beyond::beyond_markdown(
-        &co, &pf, &bounds, note, corridor,
-    ))
+    let mut section = report::study::beyond::beyond_markdown(&co, &pf, &bounds, note, corridor);
+    if let Some(levers) = levers {
+        section.push('\n');
+        section.push_str(&levers);
+    }
+    Ok(section)
 }
 
 /// Run `eompc reproduce`.

@@ -13,6 +13,7 @@
 pub mod check;
 pub mod config;
 pub mod guess;
+pub mod levers;
 pub mod refine;
 pub mod search;
 pub mod solve;

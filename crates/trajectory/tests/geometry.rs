@@ -73,9 +73,18 @@ fn the_horizontal_projection_zeroes_the_horizontal_lag_where_the_3d_one_does_not
         }
     }
     // far inside the lag row's 1 mm
-    assert!(worst_lag < 1e-4, "horizontal lag {worst_lag} m at the horizontal projection");
+    assert!(
+        worst_lag < 1e-4,
+        "horizontal lag {worst_lag} m at the horizontal projection"
+    );
     // on the preset's steep slopes a 0.3 m depth offset parts the two by decimetres ...
-    assert!(slope_gap > 0.05, "the projections part by only {slope_gap} m on a slope");
+    assert!(
+        slope_gap > 0.05,
+        "the projections part by only {slope_gap} m on a slope"
+    );
     // ... where it is (nearly) level they agree: by about the offset times the slope, < 0.3 mm
-    assert!(level_gap < 3e-4, "the projections part by {level_gap} m on the level");
+    assert!(
+        level_gap < 3e-4,
+        "the projections part by {level_gap} m on the level"
+    );
 }
