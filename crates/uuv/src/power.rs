@@ -31,6 +31,23 @@ pub fn hover_power(model: &crate::Model) -> Option<f64> {
     Some(total_power(model.power(), &model.hover_thrust()?))
 }
 
+/// The thrust that holds `model` in a steady, level surge at `speed` m/s through still
+/// water, 10 m deep: the f with ν̇(ζ, f) = 0 at ν = (speed, 0, …, 0). ν̇ is affine in f
+/// (∂ν̇/∂f = M⁻¹B_T, constant), so f = −(M⁻¹B_T)⁻¹ ν̇(ζ, 0). `None` if B_T is singular.
+pub fn cruise_thrust(model: &crate::Model, speed: f64) -> Option<[f64; 6]> {
+    let mut zeta = [0.0; 12];
+    zeta[2] = -10.0;
+    zeta[6] = speed;
+    let free = model.state_derivative(&zeta, &[0.0; 6], &[0.0; 3]);
+    let a = model.thrust_acceleration_matrix();
+    let a = nalgebra::Matrix6::from_fn(|i, j| a[i][j]);
+    let rhs = nalgebra::Vector6::from_fn(|i, _| -free[6 + i]);
+    let f = a.lu().solve(&rhs)?;
+    f.iter()
+        .all(|v| v.is_finite())
+        .then(|| core::array::from_fn(|i| f[i]))
+}
+
 /// Electrical power of one thruster giving `thrust` newtons (Eq. 34), in watts.
 #[inline]
 pub fn thruster_power(model: &PowerModel, thrust: f64) -> f64 {

@@ -2,8 +2,9 @@
 //! plan's own problem ([`PathNlp`] with an open end) from the measured state and the vehicle's
 //! progress σ (its projection on the path in the horizontal plane, as the rows that hold the
 //! horizon's σ define it, searched near the last one and never moving back), its progress drawn
-//! to a schedule — the plan's σ_plan(t + k h) when a plan is given, else the path at the speed
-//! cap from the start (reached in 5 s). Energy, corridor, speed, heading and attitude limits are
+//! to a schedule — the plan's σ_plan(t + k h) when a plan is given, else its own ([`schedule`]:
+//! the path at the cruise speed of least energy per metre within the cap and the time budget).
+//! Energy, corridor, speed, heading and attitude limits are
 //! the plan's, so what the closed loop spends can be set against the plan's bound.
 //!
 //! Failure handling says what it does: a failed solve is tried again without the row that
@@ -14,8 +15,10 @@
 //! never solved on. Every command is finite and within ±`inspection.thrust_bound_n`.
 
 pub mod config;
+pub mod schedule;
 
 pub use config::{PathFollowerConfig, EO_PF_TOML};
+pub use schedule::OwnSchedule;
 
 use std::time::Instant;
 
@@ -34,10 +37,6 @@ use crate::sea::Sea;
 /// The iteration limit of a cold solve (the first, or after a failure outlasting the horizon).
 const COLD_ITERATIONS: usize = 300;
 
-/// The own schedule reaches the speed cap from rest in this time (s): 0.7 m of the preset's
-/// 117 m, 2.5 s of its 423 s budget.
-const RAMP_S: f64 = 5.0;
-
 /// How far around the last progress the projection looks (m).
 const PROJECTION_WINDOW_M: f64 = 2.0;
 
@@ -47,6 +46,8 @@ pub struct PathFollower {
     config: PathFollowerConfig,
     geometry: PathGeometry,
     plan: Option<Plan>,
+    /// The schedule without a plan.
+    own: OwnSchedule,
     nlp: PathNlp,
     solver: Solver,
     model: Model,
@@ -114,10 +115,17 @@ impl PathFollower {
         };
         let solver = Solver::new(&nlp, settings).map_err(MpcError::Setup)?;
         let sea = Sea::new(&config.estimator, &model)?;
+        let own = OwnSchedule::new(
+            &model,
+            geometry.length(),
+            config.inspection.max_ground_speed_mps,
+            config.inspection.time_budget_s,
+        );
         Ok(PathFollower {
             config,
             geometry,
             plan,
+            own,
             nlp,
             solver,
             model,
@@ -162,24 +170,19 @@ impl PathFollower {
         }
     }
 
-    /// σ* at time `t` (s since the start): the plan's schedule, else the path at the speed
-    /// cap from the start (the soonest finish), the cap reached from rest at a constant
-    /// acceleration in [`RAMP_S`]. Not at the cap from t = 0: a vehicle that starts at rest is
-    /// behind such a schedule from the first step and sprints to catch up, over the cap on
-    /// the plant.
+    /// σ* at time `t` (s since the start): the plan's schedule, else the own one
+    /// ([`OwnSchedule`]: the path at the cruise speed of least energy per metre within the cap
+    /// and the budget, reached from rest in [`schedule::RAMP_S`]).
     fn schedule(&self, t: f64) -> f64 {
         match &self.plan {
             Some(p) => p.sigma_at_time(t),
-            None => {
-                let v = self.config.inspection.max_ground_speed_mps;
-                let s = if t < RAMP_S {
-                    0.5 * v / RAMP_S * t * t
-                } else {
-                    v * (t - 0.5 * RAMP_S)
-                };
-                s.clamp(0.0, self.geometry.length())
-            }
+            None => self.own.at(t),
         }
+    }
+
+    /// The own schedule (what the follower draws σ to without a plan).
+    pub fn own_schedule(&self) -> &OwnSchedule {
+        &self.own
     }
 
     /// The command at `t` (s since the start) for the measured state.

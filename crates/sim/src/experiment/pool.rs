@@ -36,8 +36,13 @@ pub fn run_one(
                 .ok_or_else(|| failed("the path follower needs a path, not a held pose".into()))?;
             let geometry = trajectory::PathGeometry::from_trajectory(traj)
                 .map_err(|e| failed(format!("path: {e}")))?;
+            // the time budget, unless the configuration gives one: the reference's duration
+            // (as `eompc plan`'s)
+            let mut config = f.config.clone();
+            let budget = &mut config.inspection.time_budget_s;
+            budget.get_or_insert(traj.duration());
             Policy::PathFollower(Box::new(
-                PathFollower::new(f.config.clone(), params, geometry, f.plan.clone())
+                PathFollower::new(config, params, geometry, f.plan.clone())
                     .map_err(|e| failed(e.to_string()))?,
             ))
         }
