@@ -91,7 +91,13 @@ fn run_dir(out: &Path, run: &RunResult) -> PathBuf {
     out.join("runs").join(&run.spec.name)
 }
 
-/// EO-PF (its embedded configuration, its own schedule) at each current of the set.
+/// How long EO-PF's whole-mission runs go on past the reference's end (s): its time budget is
+/// the reference's duration, and a run that stopped there could not say how late it covered
+/// the path. Its energy is counted to the path's end, so the extra time costs it nothing.
+const FOLLOWER_OVERRUN_S: f64 = 20.0;
+
+/// EO-PF (its embedded configuration, its own schedule) at each current of the set; on the
+/// whole mission, [`FOLLOWER_OVERRUN_S`] longer than the study's runs.
 fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
     let config = mpc::PathFollowerConfig::with_overrides(
         mpc::path_follower::EO_PF_TOML,
@@ -99,11 +105,16 @@ fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
         &[],
     )
     .map_err(|e| CliError(e.to_string()))?;
+    let mut base = set.scenario.clone();
+    if base.duration_s.is_none() {
+        let reference = base.reference.load().map_err(|e| CliError(e.to_string()))?;
+        base.duration_s = reference.duration().map(|d| d + FOLLOWER_OVERRUN_S);
+    }
     Ok(set
         .currents_mps
         .iter()
         .map(|&speed| {
-            let mut scenario = set.scenario.clone();
+            let mut scenario = base.clone();
             scenario.current.speed_mps = speed;
             RunSpec {
                 name: format!("eo-pf-current-{speed:.1}"),
@@ -174,7 +185,13 @@ fn beyond_section(
         Some(ControllerSpec::PathFollower(f)) => f.config.inspection.cross_track_m,
         _ => f64::INFINITY,
     };
-    let mut section = report::study::beyond::beyond_markdown(&co, &pf, &bounds, note, corridor);
+    let budget = study
+        .first()
+        .and_then(|r| r.spec.scenario.reference.load().ok())
+        .and_then(|r| r.duration())
+        .unwrap_or(f64::INFINITY);
+    let mut section =
+        report::study::beyond::beyond_markdown(&co, &pf, &bounds, note, corridor, budget);
     if let Some(levers) = levers {
         section.push('\n');
         section.push_str(&levers);

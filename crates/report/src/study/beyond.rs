@@ -44,20 +44,23 @@ fn cell(m: &Metrics) -> String {
 }
 
 /// The section: `study` and `follower` are (current, metrics) of CO-MPC1 and EO-PF; `bounds`
-/// the plans computed; `plan_note` says why a current has none; `corridor_m` EO-PF's corridor.
+/// the plans computed; `plan_note` says why a current has none; `corridor_m` EO-PF's corridor;
+/// `budget_s` the time budget (the reference's duration).
 pub fn beyond_markdown(
     study: &[(f64, &Metrics)],
     follower: &[(f64, &Metrics)],
     bounds: &[PlanBound],
     plan_note: &str,
     corridor_m: f64,
+    budget_s: f64,
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
         "## Beyond the study\n\n\
-         The same plant, path and currents with EO-PF (`--controller eo-pf`, its own schedule: \
-         the path at the speed cap; configs/controllers/eo-pf.toml) beside the study's CO-MPC1, \
+         The same plant, path and currents with EO-PF (`--controller eo-pf`, its own schedule, no \
+         plan; configs/controllers/eo-pf.toml; its runs go on 20 s past the reference's end) \
+         beside the study's CO-MPC1, \
          and the whole-mission plan's bound (`eompc plan`). Energies are to the end of the path \
          (the run's energy when its projection reached the path's end).\n"
     );
@@ -96,6 +99,15 @@ pub fn beyond_markdown(
             (None, None) => sentences.push(format!(
                 "At {c:.1} m/s neither covered the path within the run."
             )),
+        }
+        if let Some(p) = f.path.as_ref().filter(|p| p.completed) {
+            if p.completion_time_s > budget_s {
+                sentences.push(format!(
+                    "EO-PF covered it at {:.1} s, {:.2} s after the {budget_s:.2} s budget.",
+                    p.completion_time_s,
+                    p.completion_time_s - budget_s
+                ));
+            }
         }
         let off = f.path.as_ref().map_or(0.0, |p| p.cross_track_max_m);
         if off > corridor_m {
@@ -156,13 +168,25 @@ mod tests {
             status: "Solved".into(),
             kkt_residual: 1e-9,
         };
-        let text = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[bound], "", 0.5);
+        let text = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[bound], "", 0.5, 419.5);
         assert!(text.contains("12.8 % less than CO-MPC1"), "{text}");
+        assert!(
+            text.contains("covered it at 420.0 s, 0.50 s after the 419.50 s budget"),
+            "{text}"
+        );
         assert!(text.contains("3.0 % above the plan's bound"), "{text}");
         assert!(!text.contains("corridor"), "{text}");
         let mut lost = metrics_with_path(30.0, false);
         lost.path.as_mut().unwrap().cross_track_max_m = 12.0;
-        let text = beyond_markdown(&[(0.5, &a)], &[(0.5, &lost)], &[], "not planned", 0.5);
+        let text = beyond_markdown(
+            &[(0.5, &a)],
+            &[(0.5, &lost)],
+            &[],
+            "not planned",
+            0.5,
+            423.0,
+        );
+        assert!(!text.contains("budget"), "{text}");
         assert!(
             text.contains("EO-PF did not cover the path; CO-MPC1 did"),
             "{text}"
@@ -173,7 +197,7 @@ mod tests {
         );
         assert!(!text.contains("less than"), "{text}");
         let short = metrics_with_path(1.0, false);
-        let text = beyond_markdown(&[(0.0, &short)], &[(0.0, &short)], &[], "", 0.5);
+        let text = beyond_markdown(&[(0.0, &short)], &[(0.0, &short)], &[], "", 0.5, 423.0);
         assert!(
             text.contains("neither covered the path") && !text.contains("knows no current"),
             "{text}"
