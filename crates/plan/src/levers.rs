@@ -45,7 +45,8 @@ impl Default for LeverSteps {
 pub struct LeverRow {
     /// The lever this step adds.
     pub lever: &'static str,
-    /// The problem's limits at this step, as `eompc plan` options.
+    /// The problem's limits at this step, as `eompc plan --set` takes them (the trim as
+    /// `eompc analyze trim` makes it: ballast at the centre of gravity).
     pub options: String,
     /// The plan's energy (Wh).
     pub energy_wh: f64,

@@ -180,11 +180,6 @@ impl PathFollower {
         }
     }
 
-    /// The own schedule (what the follower draws σ to without a plan).
-    pub fn own_schedule(&self) -> &OwnSchedule {
-        &self.own
-    }
-
     /// The command at `t` (s since the start) for the measured state.
     pub fn step(&mut self, measured: &[f64; NX], t: f64) -> Command {
         let command = match self.sea.as_mut() {
