@@ -59,8 +59,7 @@ pub struct LeverRow {
     pub converged: bool,
     /// The limits the plan's independent check finds broken (none: within every limit).
     pub violations: Vec<String>,
-    /// Its KKT residual, recomputed outside the solver (the largest of the relative
-    /// stationarity, the primal and the complementarity residuals).
+    /// Its KKT residual ([`crate::summary::kkt_residual`]).
     pub kkt_residual: f64,
     /// Wall time of the plan (s).
     pub solve_time_s: f64,
@@ -86,7 +85,6 @@ pub fn levers(
             &mission.current_world,
             config.grid.substeps,
         );
-        let kkt = &out.solved.kkt;
         rows.push(LeverRow {
             lever,
             options,
@@ -95,10 +93,7 @@ pub fn levers(
             status: format!("{:?}", out.solved.info.status),
             converged: out.solved.converged(),
             violations: check.violations(&config.inspection, mission.time_budget_s, 1e-6),
-            kkt_residual: kkt
-                .stationarity_relative
-                .max(kkt.primal)
-                .max(kkt.complementarity),
+            kkt_residual: crate::summary::kkt_residual(&out.solved.kkt),
             solve_time_s: out.solve_time_s,
         });
     }

@@ -74,7 +74,9 @@ pub struct RefinementSummary {
     pub kkt_residual: f64,
 }
 
-fn residual(k: &ocp::KktReport) -> f64 {
+/// A plan's KKT residual as reported: the largest of the relative stationarity, the primal and
+/// the complementarity residuals, recomputed outside the solver.
+pub fn kkt_residual(k: &ocp::KktReport) -> f64 {
     k.stationarity_relative.max(k.primal).max(k.complementarity)
 }
 
@@ -99,7 +101,7 @@ impl PlanSummary {
             solve_time_s: outcome.solve_time_s,
             status: format!("{:?}", s.info.status),
             iterations: s.info.iterations,
-            kkt_residual: residual(&s.kkt),
+            kkt_residual: kkt_residual(&s.kkt),
             kkt_stationarity_relative: s.kkt.stationarity_relative,
             kkt_primal: s.kkt.primal,
             kkt_complementarity: s.kkt.complementarity,
@@ -121,7 +123,7 @@ impl PlanSummary {
                 energy_wh: r.solved.energy_wh,
                 relative_change: r.relative_change,
                 status: format!("{:?}", r.solved.info.status),
-                kkt_residual: residual(&r.solved.kkt),
+                kkt_residual: kkt_residual(&r.solved.kkt),
             }),
         }
     }

@@ -9,15 +9,17 @@ use sim::experiment::{run_one, ControllerSpec, FollowerSpec, RunSpec};
 use sim::scenario::{ReferenceSpec, Scenario};
 use uuv::VehicleParams;
 
-const PATH: &str = "inertial_frame_id: world
-waypoints:
-- point: [0.0, 0.0, -5.0]
-  max_forward_speed: 0.28
-- point: [5.0, 0.0, -5.0]
-  max_forward_speed: 0.28
-- point: [5.0, 3.0, -5.0]
-  max_forward_speed: 0.28
-";
+/// A waypoint file's text through `points` at the study's 0.28 m/s.
+fn waypoints(points: &[[f64; 3]]) -> String {
+    let mut text = String::from("inertial_frame_id: world\nwaypoints:\n");
+    for [x, y, z] in points {
+        text += &format!("- point: [{x:?}, {y:?}, {z:?}]\n  max_forward_speed: 0.28\n");
+    }
+    text
+}
+
+/// The L path: 5 m along x, then 3 m along y, 5 m deep.
+const L_PATH: [[f64; 3]; 3] = [[0.0, 0.0, -5.0], [5.0, 0.0, -5.0], [5.0, 3.0, -5.0]];
 
 fn config() -> PathFollowerConfig {
     PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[]).unwrap()
@@ -25,7 +27,7 @@ fn config() -> PathFollowerConfig {
 
 /// The L path as a file of its own for each test (`name`): the tests run in parallel.
 fn path_file(name: &str) -> std::path::PathBuf {
-    waypoint_file(name, PATH)
+    waypoint_file(name, &waypoints(&L_PATH))
 }
 
 /// `waypoints` as a file of this test's own (`name`).
@@ -113,18 +115,13 @@ fn bad_follower_settings_are_named() {
 /// again with the projection rows relaxed and says so, instead of failing.
 #[test]
 fn a_vehicle_inside_a_sharp_corner_gets_a_relaxed_solve_not_a_failure() {
-    const CORNER: &str = "inertial_frame_id: world
-waypoints:
-- point: [0.0, 0.0, -5.0]
-  max_forward_speed: 0.28
-- point: [1.5, 0.0, -5.0]
-  max_forward_speed: 0.28
-- point: [1.5, 0.6, -5.0]
-  max_forward_speed: 0.28
-- point: [1.5, 4.0, -5.0]
-  max_forward_speed: 0.28
-";
-    let traj = ReferenceSpec::Waypoints(waypoint_file("corner", CORNER))
+    let corner = waypoints(&[
+        [0.0, 0.0, -5.0],
+        [1.5, 0.0, -5.0],
+        [1.5, 0.6, -5.0],
+        [1.5, 4.0, -5.0],
+    ]);
+    let traj = ReferenceSpec::Waypoints(waypoint_file("corner", &corner))
         .load()
         .unwrap();
     let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();

@@ -87,27 +87,33 @@ pub struct StageIndex {
 /// The corridor of one stage, evaluated at its σ.
 #[derive(Clone, Copy, Debug)]
 pub struct CorridorPoint {
+    /// σ.
+    pub sigma: f64,
     /// The path at σ.
     pub path: PathSample,
     /// p − P(σ).
     pub offset: [f64; 3],
-    /// The path at s = σ + (p − P(σ))·P′(σ), the 3-D projection to first order (σ has zero
-    /// horizontal lag, so s − σ is about the depth offset times the slope): the heading row
-    /// judges the heading against the path's there, where the runs' metrics judge it.
-    pub heading: PathSample,
 }
 
 impl CorridorPoint {
     /// The corridor at the stage vector `z`.
     pub fn at(geometry: &PathGeometry, idx: StageIndex, z: &[f64]) -> CorridorPoint {
-        let path = geometry.at(z[idx.sigma]);
+        let sigma = z[idx.sigma];
+        let path = geometry.at(sigma);
         let offset = core::array::from_fn(|i| z[idx.zeta + i] - path.position[i]);
-        let heading = geometry.at(z[idx.sigma] + dot(&offset, &path.tangent));
         CorridorPoint {
+            sigma,
             path,
             offset,
-            heading,
         }
+    }
+
+    /// The path at the heading row's point s = σ + (p − P(σ))·P′(σ), the 3-D projection to
+    /// first order (σ has zero horizontal lag, so s − σ is about the depth offset times the
+    /// slope): the row judges the heading against the path's there, where the runs' metrics
+    /// judge it. Only the rows need it, so it is not part of the point.
+    fn heading_sample(&self, geometry: &PathGeometry) -> PathSample {
+        geometry.at(self.sigma + self.lag())
     }
 
     /// ‖p − P(σ)‖².
@@ -122,8 +128,10 @@ impl CorridorPoint {
 
     /// ∂lag/∂p (= P′) and ∂lag/∂σ (= −P′·P′ + (p − P)·P″).
     pub fn lag_gradient(&self) -> ([f64; 3], f64) {
-        let t = &self.path.tangent;
-        (*t, -dot(t, t) + dot(&self.offset, &self.path.curvature))
+        let path = &self.path;
+        let (d1, _) =
+            lag_sigma_derivatives(&self.offset, &path.tangent, &path.curvature, &path.jerk);
+        (path.tangent, d1)
     }
 
     /// The cross-track offset (I − P′P′ᵀ)(p − P(σ)) (P′ of unit length).
@@ -160,6 +168,7 @@ impl CorridorPoint {
     /// column-major, the other columns left as they are).
     pub fn constraints(
         &self,
+        geometry: &PathGeometry,
         idx: StageIndex,
         z: &[f64],
         g: &mut [f64],
@@ -168,7 +177,8 @@ impl CorridorPoint {
         let v = [z[idx.zeta + 6], z[idx.zeta + 7], z[idx.zeta + 8]];
         g[DISTANCE] = self.distance2();
         g[SPEED] = dot(&v, &v);
-        g[HEADING] = z[idx.zeta + 5] - self.heading.yaw;
+        let heading = self.heading_sample(geometry);
+        g[HEADING] = z[idx.zeta + 5] - heading.yaw;
         let [eh, th, ch, jh] = self.horizontal();
         g[LAG] = dot(&eh, &th);
         g[INSIDE] = dot(&eh, &ch);
@@ -176,7 +186,7 @@ impl CorridorPoint {
             let (e, t) = (&self.offset, &self.path.tangent);
             let at = |row: usize, col: usize| col * rows + row;
             let (ds_dp, ds_dsigma) = self.heading_point_gradient();
-            let yaw_rate = self.heading.yaw_rate;
+            let yaw_rate = heading.yaw_rate;
             for i in 0..3 {
                 jac[at(DISTANCE, idx.zeta + i)] = 2.0 * e[i];
                 jac[at(SPEED, idx.zeta + 6 + i)] = 2.0 * v[i];
@@ -187,13 +197,20 @@ impl CorridorPoint {
             jac[at(DISTANCE, idx.sigma)] = -2.0 * dot(e, t);
             jac[at(HEADING, idx.zeta + 5)] = 1.0;
             jac[at(HEADING, idx.sigma)] = -yaw_rate * ds_dsigma;
-            jac[at(LAG, idx.sigma)] = -dot(&th, &th) + dot(&eh, &ch);
+            jac[at(LAG, idx.sigma)] = lag_sigma_derivatives(&eh, &th, &ch, &jh).0;
             jac[at(INSIDE, idx.sigma)] = -dot(&th, &ch) + dot(&eh, &jh);
         }
     }
 
     /// Add Σ m_i ∇²g_i to the stage Hessian `hess` (nz × nz, column-major).
-    pub fn add_hessian(&self, idx: StageIndex, m: &[f64], hess: &mut [f64], nz: usize) {
+    pub fn add_hessian(
+        &self,
+        geometry: &PathGeometry,
+        idx: StageIndex,
+        m: &[f64],
+        hess: &mut [f64],
+        nz: usize,
+    ) {
         let at = |r: usize, c: usize| c * nz + r;
         let (e, t, c) = (&self.offset, &self.path.tangent, &self.path.curvature);
         let s = idx.sigma;
@@ -211,7 +228,8 @@ impl CorridorPoint {
         // ψ − ψ_path(s(p, σ)): −ψ″(s) ∇s ∇sᵀ − ψ′(s) ∇²s, with s = σ + e·P′: ∇²s has
         // pσ = P″ and σσ = −3 P′·P″ + e·P‴ (pp = 0)
         let (ds_dp, ds_dsigma) = self.heading_point_gradient();
-        let (y1, y2) = (self.heading.yaw_rate, self.heading.yaw_curvature);
+        let heading = self.heading_sample(geometry);
+        let (y1, y2) = (heading.yaw_rate, heading.yaw_curvature);
         let grad = [ds_dp[0], ds_dp[1], ds_dp[2], ds_dsigma];
         let var = |a: usize| if a < 3 { idx.zeta + a } else { s };
         for a in 0..4 {
@@ -219,13 +237,12 @@ impl CorridorPoint {
                 hess[at(var(a), var(b))] -= m[HEADING] * y2 * grad[a] * grad[b];
             }
         }
-        let jerk = &self.path.jerk;
         for i in 0..3 {
             let p = idx.zeta + i;
             hess[at(p, s)] -= m[HEADING] * y1 * c[i];
             hess[at(s, p)] -= m[HEADING] * y1 * c[i];
         }
-        hess[at(s, s)] -= m[HEADING] * y1 * (-3.0 * dot(t, c) + dot(e, jerk));
+        hess[at(s, s)] -= m[HEADING] * y1 * lag_sigma_derivatives(e, t, c, &self.path.jerk).1;
         // horizontal lag e_h·P′_h: pσ = P″_h, σσ = −3 P′_h·P″_h + e_h·P‴_h (P⁗ = 0 on a cubic
         // spline); e_h·P″_h: pσ = P‴_h, σσ = −‖P″_h‖² − 2 P′_h·P‴_h
         let [eh, th, ch, jh] = self.horizontal();
@@ -235,9 +252,15 @@ impl CorridorPoint {
             hess[at(p, s)] += cross;
             hess[at(s, p)] += cross;
         }
-        hess[at(s, s)] += m[LAG] * (-3.0 * dot(&th, &ch) + dot(&eh, &jh));
+        hess[at(s, s)] += m[LAG] * lag_sigma_derivatives(&eh, &th, &ch, &jh).1;
         hess[at(s, s)] -= m[INSIDE] * (dot(&ch, &ch) + 2.0 * dot(&th, &jh));
     }
+}
+
+/// d/dσ and d²/dσ² of e·P′ with e = p − P(σ), from e, P′, P″, P‴ (all three components, or
+/// the horizontal ones): −P′·P′ + e·P″ and −3 P′·P″ + e·P‴ (P⁗ = 0 on a cubic spline).
+fn lag_sigma_derivatives(e: &[f64; 3], t: &[f64; 3], c: &[f64; 3], j: &[f64; 3]) -> (f64, f64) {
+    (-dot(t, t) + dot(e, c), -3.0 * dot(t, c) + dot(e, j))
 }
 
 fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {

@@ -530,7 +530,7 @@ impl OcpProblem for PathNlp {
         if let Some(j) = jac.as_deref_mut() {
             j[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
         }
-        c.constraints(IDX, &z, g, jac.map(|j| (j, rows)));
+        c.constraints(&self.geometry, IDX, &z, g, jac.map(|j| (j, rows)));
         Ok(())
     }
 
@@ -547,7 +547,13 @@ impl OcpProblem for PathNlp {
         }
         let z = Self::stage_vector(x, u);
         let nz = x.len() + u.len();
-        CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(IDX, &m[..corridor::ROWS], hess, nz);
+        CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(
+            &self.geometry,
+            IDX,
+            &m[..corridor::ROWS],
+            hess,
+            nz,
+        );
         Ok(())
     }
 }
