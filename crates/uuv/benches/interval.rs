@@ -1,6 +1,7 @@
 //! The controller model's shooting interval (dt 0.2 s, 4 RK4 substeps): value, Jacobian,
 //! Hessian of λᵀF, by the analytic fast path (what `uuv::interval*` use for a controllers'
-//! model) and by the generic dual-number reference. Run: `cargo bench -p uuv --bench interval`.
+//! model) and by the generic dual-number reference, still and in a current. Run: `cargo bench
+//! -p uuv --bench interval`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -52,6 +53,48 @@ fn bench(c: &mut Criterion) {
                 0.2,
                 4,
                 black_box(&lambda),
+            )
+        })
+    });
+    // In a 0.5 m/s current: the water frame (the fast path with the chain rule) against the
+    // dual-number reference.
+    let current = [0.2, 0.45, 0.05];
+    c.bench_function(
+        "in current: jacobian+hessian, water frame (4 substeps)",
+        |b| {
+            b.iter(|| {
+                uuv::rk4::interval_jacobian_hessian_in_current(
+                    &model,
+                    black_box(&x),
+                    black_box(&u),
+                    0.2,
+                    4,
+                    black_box(&lambda),
+                    &current,
+                )
+            })
+        },
+    );
+    c.bench_function("in current: jacobian+hessian, generic (4 substeps)", |b| {
+        b.iter(|| {
+            (
+                generic::interval_jacobian_in_current(
+                    &model,
+                    black_box(&x),
+                    black_box(&u),
+                    0.2,
+                    4,
+                    &current,
+                ),
+                generic::interval_hessian_in_current(
+                    &model,
+                    black_box(&x),
+                    black_box(&u),
+                    0.2,
+                    4,
+                    black_box(&lambda),
+                    &current,
+                ),
             )
         })
     });

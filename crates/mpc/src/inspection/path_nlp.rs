@@ -197,10 +197,6 @@ impl PathNlp {
         self.current
     }
 
-    fn has_current(&self) -> bool {
-        self.current != [0.0; 3]
-    }
-
     /// ζ and the thrust the model integrates: f plus the disturbance's equivalent.
     fn zeta_model_thrust(&self, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
         let (zeta, f) = Self::zeta_f(x, u);
@@ -392,14 +388,17 @@ impl OcpProblem for PathNlp {
         jac: &mut [f64],
         hess: &mut [f64],
     ) -> Result<bool, EvalError> {
-        if self.has_current() {
-            self.dynamics(k, x, u, next, Some(jac))?;
-            return self.add_dynamics_hessian(k, x, u, m, hess);
-        }
         let (zeta, f) = self.zeta_model_thrust(x, u);
         let lambda: [f64; NX] = m[..NX].try_into().expect("12 multipliers");
-        let (ij, h) =
-            uuv::interval_jacobian_hessian(&self.model, &zeta, &f, self.h, self.substeps, &lambda);
+        let (ij, h) = uuv::rk4::interval_jacobian_hessian_in_current(
+            &self.model,
+            &zeta,
+            &f,
+            self.h,
+            self.substeps,
+            &lambda,
+            &self.current,
+        );
         self.write_jacobian(&ij, next, jac);
         add_interval_hessian(&h, hess);
         self.progress(k, x, u, next)?;

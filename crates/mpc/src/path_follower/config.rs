@@ -86,9 +86,8 @@ fn mu_warm() -> f64 {
 #[serde(deny_unknown_fields)]
 pub struct FollowerModel {
     /// A constant world-frame current the model predicts with (m/s) — given, the way the plan
-    /// is given one (`eompc plan --current`), not estimated. Zero: the study's model. A
-    /// current makes each solve ≈ 20× slower (the in-current derivatives take the
-    /// dual-number path).
+    /// is given one (`eompc plan --current`), not estimated. Zero: the study's model. In a
+    /// current the model integrates in the water's frame (`uuv::rk4::interval_in_current`).
     #[serde(default)]
     pub current_world_mps: [f64; 3],
 }

@@ -5,6 +5,7 @@
 pub mod fast;
 mod hessian;
 mod jacobian;
+mod water;
 
 pub use jacobian::IntervalJacobian;
 
@@ -165,8 +166,9 @@ pub fn interval_jacobian_hessian(
     }
 }
 
-/// [`interval`] in a constant world-frame current (m/s): the fast path when there is none,
-/// [`generic::interval_in_current`] otherwise.
+/// [`interval`] in a constant world-frame current (m/s). A controllers' model integrates in
+/// the water's frame (the still-water fast path on the twist relative to the water, see
+/// `rk4/water.rs`); any other model takes [`generic::interval_in_current`].
 pub fn interval_in_current(
     model: &Model,
     x: &[f64; 12],
@@ -176,9 +178,11 @@ pub fn interval_in_current(
     current: &[f64; 3],
 ) -> [f64; 12] {
     if *current == [0.0; 3] {
-        interval(model, x, u, dt, substeps)
-    } else {
-        generic::interval_in_current(model, x, u, dt, substeps, current)
+        return interval(model, x, u, dt, substeps);
+    }
+    match model.controller_dynamics() {
+        Some(d) => water::interval(d, x, u, dt, substeps, current),
+        None => generic::interval_in_current(model, x, u, dt, substeps, current),
     }
 }
 
@@ -193,9 +197,11 @@ pub fn interval_jacobian_in_current(
     current: &[f64; 3],
 ) -> IntervalJacobian {
     if *current == [0.0; 3] {
-        interval_jacobian(model, x, u, dt, substeps)
-    } else {
-        generic::interval_jacobian_in_current(model, x, u, dt, substeps, current)
+        return interval_jacobian(model, x, u, dt, substeps);
+    }
+    match model.controller_dynamics() {
+        Some(d) => water::jacobian(d, x, u, dt, substeps, current),
+        None => generic::interval_jacobian_in_current(model, x, u, dt, substeps, current),
     }
 }
 
@@ -211,8 +217,33 @@ pub fn interval_hessian_in_current(
     current: &[f64; 3],
 ) -> SMatrix<f64, 18, 18> {
     if *current == [0.0; 3] {
-        interval_hessian(model, x, u, dt, substeps, lambda)
-    } else {
-        generic::interval_hessian_in_current(model, x, u, dt, substeps, lambda, current)
+        return interval_hessian(model, x, u, dt, substeps, lambda);
+    }
+    match model.controller_dynamics() {
+        Some(d) => water::jacobian_hessian(d, x, u, dt, substeps, lambda, current).1,
+        None => generic::interval_hessian_in_current(model, x, u, dt, substeps, lambda, current),
+    }
+}
+
+/// [`interval_jacobian_in_current`] and [`interval_hessian_in_current`] at the same (x, u),
+/// from one forward pass for a controllers' model.
+pub fn interval_jacobian_hessian_in_current(
+    model: &Model,
+    x: &[f64; 12],
+    u: &[f64; 6],
+    dt: f64,
+    substeps: usize,
+    lambda: &[f64; 12],
+    current: &[f64; 3],
+) -> (IntervalJacobian, SMatrix<f64, 18, 18>) {
+    if *current == [0.0; 3] {
+        return interval_jacobian_hessian(model, x, u, dt, substeps, lambda);
+    }
+    match model.controller_dynamics() {
+        Some(d) => water::jacobian_hessian(d, x, u, dt, substeps, lambda, current),
+        None => (
+            generic::interval_jacobian_in_current(model, x, u, dt, substeps, current),
+            generic::interval_hessian_in_current(model, x, u, dt, substeps, lambda, current),
+        ),
     }
 }

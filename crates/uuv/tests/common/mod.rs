@@ -69,3 +69,27 @@ pub fn lambda_gradient(j: &uuv::IntervalJacobian, lambda: &[f64; 12]) -> [f64; 1
             .sum()
     })
 }
+
+/// The two points of a central difference in column `col` of (x, u) and its step: relative
+/// 1e-6 in a state, `thrust_rel` in a thrust (both with a floor of 1).
+pub fn central_pair(
+    x: &[f64; 12],
+    u: &[f64; 6],
+    col: usize,
+    thrust_rel: f64,
+) -> (([f64; 12], [f64; 6]), ([f64; 12], [f64; 6]), f64) {
+    let (mut xp, mut xm, mut up, mut um) = (*x, *x, *u, *u);
+    let step = if col < 12 {
+        1e-6 * x[col].abs().max(1.0)
+    } else {
+        thrust_rel * u[col - 12].abs().max(1.0)
+    };
+    if col < 12 {
+        xp[col] += step;
+        xm[col] -= step;
+    } else {
+        up[col - 12] += step;
+        um[col - 12] -= step;
+    }
+    ((xp, up), (xm, um), step)
+}
