@@ -60,8 +60,8 @@ fn check(current: [f64; 3]) {
     check_nlp(current, false);
 }
 
-/// As [`check`], the horizon open-ended with the corridor from stage 3 and a progress
-/// schedule to follow (the path follower's problem).
+/// As [`check`], the horizon open-ended with the corridor from stage 3, a progress schedule
+/// to follow and the first-order heading point (the path follower's problem).
 fn check_nlp(current: [f64; 3], follower: bool) {
     // In joules: the energy's gradient then sets each block's scale, against which the
     // differences' truncation error (the path's curvature makes the regularisation strongly
@@ -86,6 +86,7 @@ fn check_nlp(current: [f64; 3], follower: bool) {
     .unwrap();
     let nlp = if follower {
         let mut nlp = nlp.open(3);
+        nlp.set_heading_rule(mpc::inspection::corridor::HeadingPointRule::FirstOrder);
         let sigma = (0..=stages).map(|k| 10.0 + 0.05 * k as f64).collect();
         nlp.set_guidance(Some(mpc::inspection::Guidance {
             sigma,

@@ -18,10 +18,11 @@
 //! made the vehicle keep within 7 cm of the path's inside and EO-PF's solves failed there, and
 //! a 3-D lag row alone lost the path there. On a turn that is also a slope the horizontal
 //! projection and the 3-D one that the metrics use part by about the depth offset times the
-//! slope, so the heading row takes the path's heading at s = σ + (p − P(σ))·P′(σ), the 3-D
-//! projection to first order (with the path's heading at σ, the preset's 0.43 m turn at the end
-//! of a slope, t ≈ 394 s, was up to 3° over the band in closed loop and 5° in the plan of a
-//! trimmed vehicle). The distance row is safe whatever σ is: the distance at σ is at least the
+//! slope, so the heading row takes the path's heading at one Newton step from σ towards the
+//! 3-D projection (`CorridorPoint::heading_point`; with the path's heading at σ, the preset's
+//! 0.43 m turn at the end of a slope, t ≈ 394 s, was up to 3° over the band in closed loop
+//! and 5° in the plan of a trimmed vehicle; at its first-order point σ + (p − P(σ))·P′(σ),
+//! 5.4° in the plan at 0.5 m/s). The distance row is safe whatever σ is: the distance at σ is at least the
 //! distance at the projection. With the lag only penalised, σ was free to lag the vehicle: at
 //! the preset's 0.26 m corners the plan turned on the spot while σ swept the corner, 57° off
 //! the path's heading at its projection.
@@ -34,7 +35,7 @@ pub const ROWS: usize = 5;
 pub const DISTANCE: usize = 0;
 /// Row of ‖v‖².
 pub const SPEED: usize = 1;
-/// Row of ψ − ψ_path(s), s = σ + (p − P(σ))·P′(σ).
+/// Row of ψ − ψ_path(s), s a Newton step from σ towards the 3-D projection.
 pub const HEADING: usize = 2;
 /// Row of the horizontal lag (p − P(σ))_h·P′_h(σ).
 pub const LAG: usize = 3;
@@ -108,12 +109,70 @@ impl CorridorPoint {
         }
     }
 
-    /// The path at the heading row's point s = σ + (p − P(σ))·P′(σ), the 3-D projection to
-    /// first order (σ has zero horizontal lag, so s − σ is about the depth offset times the
-    /// slope): the row judges the heading against the path's there, where the runs' metrics
-    /// judge it. Only the rows need it, so it is not part of the point.
-    fn heading_sample(&self, geometry: &PathGeometry) -> PathSample {
-        geometry.at(self.sigma + self.lag())
+    /// The heading row's path point s(p, σ) by `rule`, with its gradient and Hessian over
+    /// (p, σ). [`HeadingPointRule::Newton`]: s = σ + ℓ/D̃(D), one Newton step from σ towards
+    /// the 3-D projection, with ℓ = (p − P(σ))_z P′_z(σ) the depth part of the lag (the
+    /// horizontal part is the lag row's, zero within 1 mm) and D = P′·P′ − (p − P)·P″ (the
+    /// lag's −∂/∂σ), kept from below by [`newton_denominator`] (at the V of the slopes the 3-D
+    /// projection jumps and D < 0; the path's heading is constant there); on a level path s = σ.
+    /// [`HeadingPointRule::FirstOrder`]: s = σ + (p − P(σ))·P′(σ) (D̃ = 1), which where a turn
+    /// ends a slope (D ≈ 0.7) falls short by a third of the step: 3° of the path's heading at
+    /// the preset's 0.43 m turn, 5.4° in the plan at 0.5 m/s. The full lag in the Newton step
+    /// gives the same point but a row 1/D times steeper inside a level turn: the plan then
+    /// stopped at its 500-iteration limit.
+    fn heading_point(&self, rule: HeadingPointRule) -> HeadingPoint {
+        let (e, t, c, j) = (
+            &self.offset,
+            &self.path.tangent,
+            &self.path.curvature,
+            &self.path.jerk,
+        );
+        // ℓ and D with their derivatives over w = (p, σ) (P⁗ = 0 on a cubic spline)
+        let v = |a: &[f64; 3]| match rule {
+            HeadingPointRule::Newton => [0.0, 0.0, a[2]],
+            HeadingPointRule::FirstOrder => *a,
+        };
+        let (ev, tv, cv, jv) = (v(e), v(t), v(c), v(j));
+        let lag = dot(&ev, &tv);
+        let (l_s, l_ss) = lag_sigma_derivatives(&ev, &tv, &cv, &jv);
+        let l1 = [tv[0], tv[1], tv[2], l_s];
+        let mut l2 = [[0.0; 4]; 4];
+        let d_s = 3.0 * dot(t, c) - dot(e, j);
+        let d1 = [-c[0], -c[1], -c[2], d_s];
+        let mut d2 = [[0.0; 4]; 4];
+        for i in 0..3 {
+            l2[i][3] = cv[i];
+            l2[3][i] = cv[i];
+            d2[i][3] = -j[i];
+            d2[3][i] = -j[i];
+        }
+        l2[3][3] = l_ss;
+        d2[3][3] = 3.0 * dot(c, c) + 4.0 * dot(t, j);
+        let (q, q1, q2) = match rule {
+            HeadingPointRule::Newton => newton_denominator(dot(t, t) - dot(e, c)),
+            HeadingPointRule::FirstOrder => (1.0, 0.0, 0.0),
+        };
+        // D̃ over w by the chain rule
+        let dt1: [f64; 4] = core::array::from_fn(|a| q1 * d1[a]);
+        let dt2: [[f64; 4]; 4] =
+            core::array::from_fn(|a| core::array::from_fn(|b| q2 * d1[a] * d1[b] + q1 * d2[a][b]));
+        // s − σ = ℓ/D̃
+        let grad: [f64; 4] = core::array::from_fn(|a| {
+            l1[a] / q - lag * dt1[a] / (q * q) + if a == 3 { 1.0 } else { 0.0 }
+        });
+        let hess = core::array::from_fn(|a| {
+            core::array::from_fn(|b| {
+                l2[a][b] / q
+                    - (l1[a] * dt1[b] + l1[b] * dt1[a]) / (q * q)
+                    - lag * dt2[a][b] / (q * q)
+                    + 2.0 * lag * dt1[a] * dt1[b] / (q * q * q)
+            })
+        });
+        HeadingPoint {
+            s: self.sigma + lag / q,
+            grad,
+            hess,
+        }
     }
 
     /// ‖p − P(σ)‖².
@@ -145,13 +204,6 @@ impl CorridorPoint {
         z[idx.zeta + 5] - self.path.yaw
     }
 
-    /// ∂s/∂p (= P′) and ∂s/∂σ (= 1 − P′·P′ + (p − P)·P″) of the heading row's path point
-    /// s = σ + (p − P(σ))·P′(σ).
-    fn heading_point_gradient(&self) -> ([f64; 3], f64) {
-        let (dp, dsigma) = self.lag_gradient();
-        (dp, 1.0 + dsigma)
-    }
-
     /// The horizontal parts of p − P, P′, P″ and P‴.
     fn horizontal(&self) -> [[f64; 3]; 4] {
         let h = |v: &[f64; 3]| [v[0], v[1], 0.0];
@@ -169,6 +221,7 @@ impl CorridorPoint {
     pub fn constraints(
         &self,
         geometry: &PathGeometry,
+        rule: HeadingPointRule,
         idx: StageIndex,
         z: &[f64],
         g: &mut [f64],
@@ -177,7 +230,8 @@ impl CorridorPoint {
         let v = [z[idx.zeta + 6], z[idx.zeta + 7], z[idx.zeta + 8]];
         g[DISTANCE] = self.distance2();
         g[SPEED] = dot(&v, &v);
-        let heading = self.heading_sample(geometry);
+        let point = self.heading_point(rule);
+        let heading = geometry.at(point.s);
         g[HEADING] = z[idx.zeta + 5] - heading.yaw;
         let [eh, th, ch, jh] = self.horizontal();
         g[LAG] = dot(&eh, &th);
@@ -185,18 +239,17 @@ impl CorridorPoint {
         if let Some((jac, rows)) = jac {
             let (e, t) = (&self.offset, &self.path.tangent);
             let at = |row: usize, col: usize| col * rows + row;
-            let (ds_dp, ds_dsigma) = self.heading_point_gradient();
             let yaw_rate = heading.yaw_rate;
             for i in 0..3 {
                 jac[at(DISTANCE, idx.zeta + i)] = 2.0 * e[i];
                 jac[at(SPEED, idx.zeta + 6 + i)] = 2.0 * v[i];
-                jac[at(HEADING, idx.zeta + i)] = -yaw_rate * ds_dp[i];
+                jac[at(HEADING, idx.zeta + i)] = -yaw_rate * point.grad[i];
                 jac[at(LAG, idx.zeta + i)] = th[i];
                 jac[at(INSIDE, idx.zeta + i)] = ch[i];
             }
             jac[at(DISTANCE, idx.sigma)] = -2.0 * dot(e, t);
             jac[at(HEADING, idx.zeta + 5)] = 1.0;
-            jac[at(HEADING, idx.sigma)] = -yaw_rate * ds_dsigma;
+            jac[at(HEADING, idx.sigma)] = -yaw_rate * point.grad[3];
             jac[at(LAG, idx.sigma)] = lag_sigma_derivatives(&eh, &th, &ch, &jh).0;
             jac[at(INSIDE, idx.sigma)] = -dot(&th, &ch) + dot(&eh, &jh);
         }
@@ -206,6 +259,7 @@ impl CorridorPoint {
     pub fn add_hessian(
         &self,
         geometry: &PathGeometry,
+        rule: HeadingPointRule,
         idx: StageIndex,
         m: &[f64],
         hess: &mut [f64],
@@ -225,24 +279,17 @@ impl CorridorPoint {
             hess[at(q, q)] += 2.0 * m[SPEED];
         }
         hess[at(s, s)] += m[DISTANCE] * (2.0 * dot(t, t) - 2.0 * dot(e, c));
-        // ψ − ψ_path(s(p, σ)): −ψ″(s) ∇s ∇sᵀ − ψ′(s) ∇²s, with s = σ + e·P′: ∇²s has
-        // pσ = P″ and σσ = −3 P′·P″ + e·P‴ (pp = 0)
-        let (ds_dp, ds_dsigma) = self.heading_point_gradient();
-        let heading = self.heading_sample(geometry);
+        // ψ − ψ_path(s(p, σ)): −ψ″(s) ∇s ∇sᵀ − ψ′(s) ∇²s
+        let point = self.heading_point(rule);
+        let heading = geometry.at(point.s);
         let (y1, y2) = (heading.yaw_rate, heading.yaw_curvature);
-        let grad = [ds_dp[0], ds_dp[1], ds_dp[2], ds_dsigma];
         let var = |a: usize| if a < 3 { idx.zeta + a } else { s };
         for a in 0..4 {
             for b in 0..4 {
-                hess[at(var(a), var(b))] -= m[HEADING] * y2 * grad[a] * grad[b];
+                hess[at(var(a), var(b))] -=
+                    m[HEADING] * (y2 * point.grad[a] * point.grad[b] + y1 * point.hess[a][b]);
             }
         }
-        for i in 0..3 {
-            let p = idx.zeta + i;
-            hess[at(p, s)] -= m[HEADING] * y1 * c[i];
-            hess[at(s, p)] -= m[HEADING] * y1 * c[i];
-        }
-        hess[at(s, s)] -= m[HEADING] * y1 * lag_sigma_derivatives(e, t, c, &self.path.jerk).1;
         // horizontal lag e_h·P′_h: pσ = P″_h, σσ = −3 P′_h·P″_h + e_h·P‴_h (P⁗ = 0 on a cubic
         // spline); e_h·P″_h: pσ = P‴_h, σσ = −‖P″_h‖² − 2 P′_h·P‴_h
         let [eh, th, ch, jh] = self.horizontal();
@@ -255,6 +302,40 @@ impl CorridorPoint {
         hess[at(s, s)] += m[LAG] * lag_sigma_derivatives(&eh, &th, &ch, &jh).1;
         hess[at(s, s)] -= m[INSIDE] * (dot(&ch, &ch) + 2.0 * dot(&th, &jh));
     }
+}
+
+/// Where the heading row takes the path's heading.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HeadingPointRule {
+    /// A Newton step from σ towards the 3-D projection (the plan: judged at the projection).
+    Newton,
+    /// σ + (p − P(σ))·P′(σ), the projection to first order (EO-PF).
+    FirstOrder,
+}
+
+/// The heading row's path point: s, ∇s and ∇²s over (p, σ).
+struct HeadingPoint {
+    s: f64,
+    grad: [f64; 4],
+    hess: [[f64; 4]; 4],
+}
+
+/// The smallest denominator of the heading row's Newton step.
+const MIN_DENOMINATOR: f64 = 0.3;
+/// How far above D the floor's smoothing reaches.
+const DENOMINATOR_SMOOTHING: f64 = 0.05;
+
+/// D̃(D) = D₀ + ½((D − D₀) + √((D − D₀)² + δ²)) and its first two derivatives: a smooth
+/// max(D, D₀), D₀ = [`MIN_DENOMINATOR`], within 0.4 % of D above D = 0.6 (δ =
+/// [`DENOMINATOR_SMOOTHING`]), so the step is at most |ℓ|/D₀.
+fn newton_denominator(d: f64) -> (f64, f64, f64) {
+    let x = d - MIN_DENOMINATOR;
+    let r = (x * x + DENOMINATOR_SMOOTHING * DENOMINATOR_SMOOTHING).sqrt();
+    (
+        MIN_DENOMINATOR + 0.5 * (x + r),
+        0.5 * (1.0 + x / r),
+        0.5 * DENOMINATOR_SMOOTHING * DENOMINATOR_SMOOTHING / (r * r * r),
+    )
 }
 
 /// d/dσ and d²/dσ² of e·P′ with e = p − P(σ), from e, P′, P″, P‴ (all three components, or

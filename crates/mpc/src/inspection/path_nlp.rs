@@ -17,7 +17,7 @@
 //!
 //! Stage k < N holds z = (ζ, σ, f, v) (13 states, 7 inputs), the last one (ζ, σ).
 
-use super::corridor::ProjectionRows;
+use super::corridor::{HeadingPointRule, ProjectionRows};
 use super::heading::enforced_heading_band;
 pub use super::regularisation::Regularisation;
 use super::regularisation::REG_COLS;
@@ -94,6 +94,8 @@ pub struct PathNlp {
     heading_band: f64,
     /// Which of the rows that hold σ to the vehicle's projection bind.
     projection_rows: ProjectionRows,
+    /// Where the heading row takes the path's heading.
+    heading_rule: HeadingPointRule,
 }
 
 impl PathNlp {
@@ -134,7 +136,13 @@ impl PathNlp {
             disturbance_thrust: None,
             heading_band,
             projection_rows: ProjectionRows::Both,
+            heading_rule: HeadingPointRule::Newton,
         }
+    }
+
+    /// Where the heading row takes the path's heading (default: the Newton step).
+    pub fn set_heading_rule(&mut self, rule: HeadingPointRule) {
+        self.heading_rule = rule;
     }
 
     /// Which of the rows that hold σ to the vehicle's projection bind.
@@ -529,7 +537,14 @@ impl OcpProblem for PathNlp {
         if let Some(j) = jac.as_deref_mut() {
             j[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
         }
-        c.constraints(&self.geometry, IDX, &z, g, jac.map(|j| (j, rows)));
+        c.constraints(
+            &self.geometry,
+            self.heading_rule,
+            IDX,
+            &z,
+            g,
+            jac.map(|j| (j, rows)),
+        );
         Ok(())
     }
 
@@ -548,6 +563,7 @@ impl OcpProblem for PathNlp {
         let nz = x.len() + u.len();
         CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(
             &self.geometry,
+            self.heading_rule,
             IDX,
             &m[..corridor::ROWS],
             hess,

@@ -28,6 +28,7 @@ use uuv::power::PowerModel;
 use uuv::{Model, VehicleParams, NU, NX};
 
 use crate::controller::{Command, CommandSource, Diagnostics, StepStatus};
+use crate::inspection::corridor::HeadingPointRule;
 use crate::inspection::corridor::ProjectionRows;
 use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
 use crate::inspection::{Guidance, PathNlp, Plan};
@@ -91,7 +92,7 @@ impl PathFollower {
         let hover = model.hover_thrust().unwrap_or([0.0; NU]);
         let h = &config.horizon;
         let start = [0.0; NX];
-        let nlp = config
+        let mut nlp = config
             .cost
             .nlp(
                 model.clone(),
@@ -105,6 +106,10 @@ impl PathFollower {
                 config.model.current_world_mps,
             )
             .open(h.first_corridor_stage);
+        // The first-order heading point: with the Newton step EO-PF's closed loop went 3.1°
+        // off the path's heading on the preset (own schedule; 2.0° with this), see
+        // docs/measurements/energy-optimal/water-frame.
+        nlp.set_heading_rule(HeadingPointRule::FirstOrder);
         let settings = ocp::Settings {
             tol: config.solver.tol,
             max_iter: config.solver.max_iter,
