@@ -128,8 +128,20 @@ fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
         .collect())
 }
 
-/// The report's "Beyond the study": CO-MPC1 against EO-PF, and the plan's bound at 0 m/s when
-/// the runs are the whole mission (a plan in a current takes minutes: `eompc plan --current`).
+/// The plan's row as the report's bound at `current_mps`.
+fn bound_of(current_mps: f64, row: &plan::levers::LeverRow) -> report::study::beyond::PlanBound {
+    report::study::beyond::PlanBound {
+        current_mps,
+        energy_wh: row.energy_wh,
+        duration_s: row.duration_s,
+        status: row.status.clone(),
+        kkt_residual: row.kkt_residual,
+        violations: row.violations.clone(),
+    }
+}
+
+/// The report's "Beyond the study": CO-MPC1 against EO-PF, and the plan's bound in each of
+/// their currents when the runs are the whole mission.
 fn beyond_section(
     args: &Args,
     study: &[RunResult],
@@ -155,14 +167,7 @@ fn beyond_section(
         let (mission, _) = super::plan::mission(&config, &reference, params.clone(), [0.0, 90.0])?;
         let rows = plan::levers::levers(&config, &mission, &plan::levers::LeverSteps::default())
             .map_err(|e| CliError(e.to_string()))?;
-        let s = &rows[1];
-        bounds.push(report::study::beyond::PlanBound {
-            current_mps: 0.0,
-            energy_wh: s.energy_wh,
-            duration_s: s.duration_s,
-            status: s.status.clone(),
-            kkt_residual: s.kkt_residual,
-        });
+        bounds.push(bound_of(0.0, &rows[1]));
         let baseline = co
             .iter()
             .find(|(c, _)| *c == 0.0)
@@ -176,8 +181,24 @@ fn beyond_section(
             plan::levers::lever_markdown(&rows, baseline)
         ));
     }
+    if whole {
+        // the bound in each current the followers ran in, with the study's limits
+        let config = super::plan::plan_config(None, &[])?;
+        for r in followers.iter().filter(|r| r.current_mps() != 0.0) {
+            let current = &r.spec.scenario.current;
+            let (mission, _) = super::plan::mission(
+                &config,
+                &r.spec.scenario.reference,
+                params.clone(),
+                [current.speed_mps, current.direction_deg],
+            )?;
+            let row = plan::levers::plan_row("bound", String::new(), &config, &mission)
+                .map_err(|e| CliError(e.to_string()))?;
+            bounds.push(bound_of(current.speed_mps, &row));
+        }
+    }
     let note = if whole {
-        "not planned here: a plan in a current takes minutes, `eompc plan --current`"
+        "not planned"
     } else {
         "not planned: the runs are shortened by --duration"
     };

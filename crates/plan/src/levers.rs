@@ -73,31 +73,40 @@ pub fn levers(
     steps: &LeverSteps,
 ) -> Result<Vec<LeverRow>, PlanError> {
     let problems = step_problems(config, mission, steps)?;
-    let mut rows = Vec::new();
-    for (lever, options, config, mission) in problems {
-        let out = plan(&config, &mission)?;
-        let model = uuv::Model::controller(&mission.params)
-            .map_err(|e| PlanError::Mission(e.to_string()))?;
-        let check = check_plan(
-            &out.solved.plan,
-            &mission.geometry,
-            &model,
-            &mission.current_world,
-            config.grid.substeps,
-        );
-        rows.push(LeverRow {
-            lever,
-            options,
-            energy_wh: out.solved.energy_wh,
-            duration_s: out.solved.duration_s,
-            status: format!("{:?}", out.solved.info.status),
-            converged: out.solved.converged(),
-            violations: check.violations(&config.inspection, mission.time_budget_s, 1e-6),
-            kkt_residual: crate::summary::kkt_residual(&out.solved.kkt),
-            solve_time_s: out.solve_time_s,
-        });
-    }
-    Ok(rows)
+    problems
+        .iter()
+        .map(|(lever, options, config, mission)| plan_row(lever, options.clone(), config, mission))
+        .collect()
+}
+
+/// Plan `mission` and check the plan independently of the solver: one row of the table.
+pub fn plan_row(
+    lever: &'static str,
+    options: String,
+    config: &PlanConfig,
+    mission: &Mission,
+) -> Result<LeverRow, PlanError> {
+    let out = plan(config, mission)?;
+    let model =
+        uuv::Model::controller(&mission.params).map_err(|e| PlanError::Mission(e.to_string()))?;
+    let check = check_plan(
+        &out.solved.plan,
+        &mission.geometry,
+        &model,
+        &mission.current_world,
+        config.grid.substeps,
+    );
+    Ok(LeverRow {
+        lever,
+        options,
+        energy_wh: out.solved.energy_wh,
+        duration_s: out.solved.duration_s,
+        status: format!("{:?}", out.solved.info.status),
+        converged: out.solved.converged(),
+        violations: check.violations(&config.inspection, mission.time_budget_s, 1e-6),
+        kkt_residual: crate::summary::kkt_residual(&out.solved.kkt),
+        solve_time_s: out.solve_time_s,
+    })
 }
 
 /// Each step's lever, its options as `eompc plan` takes them, and its problem, validated.

@@ -19,6 +19,8 @@ pub struct PlanBound {
     pub status: String,
     /// Its KKT residual, recomputed outside the solver.
     pub kkt_residual: f64,
+    /// The limits its independent check finds broken (none: within every limit).
+    pub violations: Vec<String>,
 }
 
 /// A run's energy to the end of the path, if it got there.
@@ -79,8 +81,16 @@ pub fn beyond_markdown(
             cell(f),
             f.failures,
             bound.map_or(format!("– ({plan_note})"), |b| format!(
-                "{:.2} Wh over {:.1} s ({}, KKT {:.1e})",
-                b.energy_wh, b.duration_s, b.status, b.kkt_residual
+                "{:.2} Wh over {:.1} s ({}, KKT {:.1e}, {})",
+                b.energy_wh,
+                b.duration_s,
+                b.status,
+                b.kkt_residual,
+                if b.violations.is_empty() {
+                    "within every limit".to_string()
+                } else {
+                    format!("outside: {}", b.violations.join(", "))
+                }
             ))
         );
         match (co.and_then(to_end), to_end(f)) {
@@ -121,12 +131,17 @@ pub fn beyond_markdown(
                 }
             ));
         }
-        if let (Some(b), Some(e)) = (bound, to_end(f)) {
-            sentences.push(format!(
+        match (bound, to_end(f)) {
+            (Some(b), _) if !b.violations.is_empty() => sentences.push(format!(
+                "At {c:.1} m/s the plan breaks a limit ({}): it is no bound.",
+                b.violations.join(", ")
+            )),
+            (Some(b), Some(e)) => sentences.push(format!(
                 "At {c:.1} m/s EO-PF spends {:.1} % {} the plan's bound.",
                 100.0 * (e - b.energy_wh).abs() / b.energy_wh,
                 if e >= b.energy_wh { "above" } else { "below" }
-            ));
+            )),
+            _ => {}
         }
     }
     let _ = writeln!(s, "\n{}\n", sentences.join(" "));
@@ -167,8 +182,21 @@ mod tests {
             duration_s: 423.0,
             status: "Solved".into(),
             kkt_residual: 1e-9,
+            violations: Vec::new(),
         };
-        let text = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[bound], "", 0.5, 419.5);
+        let text = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[bound.clone()], "", 0.5, 419.5);
+        assert!(text.contains("within every limit"), "{text}");
+        assert!(!text.contains("no bound"), "{text}");
+        let broken = PlanBound {
+            violations: vec!["heading error (deg) 5.4 > 2".into()],
+            ..bound.clone()
+        };
+        let other = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[broken], "", 0.5, 419.5);
+        assert!(
+            other.contains("heading error (deg) 5.4 > 2): it is no bound"),
+            "{other}"
+        );
+        assert!(!other.contains("the plan's bound."), "{other}");
         assert!(text.contains("12.8 % less than CO-MPC1"), "{text}");
         assert!(
             text.contains("covered it at 420.0 s, 0.50 s after the 419.50 s budget"),
