@@ -131,6 +131,17 @@ pub fn beyond_markdown(
                 }
             ));
         }
+        if let (Some(b), Some(m)) = (bound.filter(|b| b.violations.is_empty()), co) {
+            let (e, how) = match to_end(m) {
+                Some(e) => (e, "to the end of the path"),
+                None => (m.energy_wh, "over its run, which did not cover the path"),
+            };
+            sentences.push(format!(
+                "At {c:.1} m/s the plan's bound is {:.1} % {} CO-MPC1's energy ({how}).",
+                100.0 * (e - b.energy_wh).abs() / e,
+                if b.energy_wh <= e { "below" } else { "above" }
+            ));
+        }
         match (bound, to_end(f)) {
             (Some(b), _) if !b.violations.is_empty() => sentences.push(format!(
                 "At {c:.1} m/s the plan breaks a limit ({}): it is no bound.",
@@ -186,6 +197,28 @@ mod tests {
         };
         let text = beyond_markdown(&[(0.0, &a)], &[(0.0, &b)], &[bound.clone()], "", 0.5, 419.5);
         assert!(text.contains("within every limit"), "{text}");
+        // CO-MPC1 78 Wh to the end, the bound 66 Wh; then 80 Wh over a run short of the end
+        assert!(
+            text.contains(
+                "the plan's bound is 15.4 % below CO-MPC1's energy (to the end of the path)"
+            ),
+            "{text}"
+        );
+        let short = metrics_with_path(80.0, false);
+        let over = beyond_markdown(
+            &[(0.0, &short)],
+            &[(0.0, &b)],
+            &[bound.clone()],
+            "",
+            0.5,
+            419.5,
+        );
+        assert!(
+            over.contains(
+                "17.5 % below CO-MPC1's energy (over its run, which did not cover the path)"
+            ),
+            "{over}"
+        );
         assert!(!text.contains("no bound"), "{text}");
         let broken = PlanBound {
             violations: vec!["heading error (deg) 5.4 > 2".into()],
@@ -197,6 +230,7 @@ mod tests {
             "{other}"
         );
         assert!(!other.contains("the plan's bound."), "{other}");
+        assert!(!other.contains("the plan's bound is"), "{other}");
         assert!(text.contains("12.8 % less than CO-MPC1"), "{text}");
         assert!(
             text.contains("covered it at 420.0 s, 0.50 s after the 419.50 s budget"),
