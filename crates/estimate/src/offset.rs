@@ -44,6 +44,12 @@ impl EquivalentThrust {
         self.thrust_for(|i| moving[6 + i] - still[6 + i], estimate)
     }
 
+    /// The bias's share of f_d alone, (M⁻¹B_T)⁻¹ M⁻¹b̂ (N per thruster), for a model that
+    /// predicts with the estimated current itself; zero if not finite.
+    pub fn of_bias(&self, estimate: &Estimate) -> [f64; NU] {
+        self.thrust_for(|_| 0.0, estimate)
+    }
+
     /// The thrust that keeps the model at `target` (its twist held, ν̇ = 0) in the estimated
     /// sea: f_s = −(M⁻¹B_T)⁻¹ (h(ζ_d, 0; v̂_c) + M⁻¹b̂)_ν — the steady input of offset-free
     /// MPC's target calculation (Pannocchia & Bemporad), zero if not finite.

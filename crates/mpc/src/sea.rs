@@ -109,6 +109,12 @@ impl Sea {
         Some(self.equivalent.holding(&estimate, target))
     }
 
+    /// The bias's share of the disturbance thrust for `estimate` (N), for a model that
+    /// predicts with the estimated current itself.
+    pub fn bias_thrust(&self, estimate: &Estimate) -> [f64; NU] {
+        self.equivalent.of_bias(estimate)
+    }
+
     /// The estimate of the last observation.
     pub fn latest(&self) -> Option<Estimate> {
         self.latest

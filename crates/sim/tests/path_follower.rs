@@ -101,6 +101,7 @@ fn bad_follower_settings_are_named() {
             "model.current_world_mps=[0.0, 1e9, 0.0]",
             "model.current_world_mps",
         ),
+        ("model.estimated_current=true", "model.estimated_current"),
     ] {
         let e = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[set.into()])
             .expect_err(set)

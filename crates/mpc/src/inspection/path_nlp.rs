@@ -205,6 +205,11 @@ impl PathNlp {
         self.current
     }
 
+    /// Predict with the world-frame current `current` (m/s) from now on.
+    pub fn set_current(&mut self, current: [f64; 3]) {
+        self.current = current;
+    }
+
     /// ζ and the thrust the model integrates: f plus the disturbance's equivalent.
     fn zeta_model_thrust(&self, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
         let (zeta, f) = Self::zeta_f(x, u);

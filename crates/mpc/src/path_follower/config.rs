@@ -90,6 +90,11 @@ pub struct FollowerModel {
     /// current the model integrates in the water's frame (`uuv::rk4::interval_in_current`).
     #[serde(default)]
     pub current_world_mps: [f64; 3],
+    /// With the estimator: predict with its current in the model (integrated in the water's
+    /// frame, its drag at every predicted attitude and speed) and only its bias as a thrust,
+    /// instead of the whole disturbance as one thrust frozen at the estimated state.
+    #[serde(default)]
+    pub estimated_current: bool,
 }
 
 impl PathFollowerConfig {
@@ -114,6 +119,12 @@ impl PathFollowerConfig {
                 "the model is given a known current (model.current_world_mps); estimate it or \
                  give it, not both"
                     .into(),
+            );
+        }
+        if self.model.estimated_current && !self.estimator.enabled {
+            return bad(
+                "model.estimated_current",
+                "needs the estimator (estimator.enabled = true)".into(),
             );
         }
         let h = &self.horizon;

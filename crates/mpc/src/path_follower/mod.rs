@@ -191,7 +191,15 @@ impl PathFollower {
             None => self.step_from(measured, t),
             Some(sea) => {
                 let o = sea.observe(measured, t, &self.last_command);
-                self.nlp.set_disturbance_thrust(Some(o.disturbance_thrust));
+                if self.config.model.estimated_current {
+                    let c = o.estimate.current_world;
+                    let finite = c.iter().all(|v| v.is_finite());
+                    self.nlp.set_current(if finite { c } else { [0.0; 3] });
+                    self.nlp
+                        .set_disturbance_thrust(Some(sea.bias_thrust(&o.estimate)));
+                } else {
+                    self.nlp.set_disturbance_thrust(Some(o.disturbance_thrust));
+                }
                 self.step_from(&o.state, t)
             }
         };
