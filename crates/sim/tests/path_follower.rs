@@ -157,3 +157,38 @@ fn a_vehicle_inside_a_sharp_corner_gets_a_relaxed_solve_not_a_failure() {
         .iter()
         .all(|v| v.is_finite() && v.abs() <= 800.0));
 }
+
+/// With the estimator's current in its model EO-PF covers the L path across a 0.5 m/s current
+/// inside the corridor, under the speed cap's tolerance, every solve succeeding.
+#[test]
+fn with_the_estimated_current_in_its_model_eo_pf_covers_the_path_in_a_current() {
+    let mut scenario = Scenario::new(ReferenceSpec::Waypoints(path_file("estimated-current")));
+    scenario.duration_s = Some(60.0);
+    scenario.current = sim::scenario::CurrentSpec {
+        speed_mps: 0.5,
+        direction_deg: 90.0,
+        turn: None,
+    };
+    let config = PathFollowerConfig::with_overrides(
+        EO_PF_TOML,
+        "eo-pf.toml",
+        &[
+            "estimator.enabled=true".into(),
+            "model.estimated_current=true".into(),
+        ],
+    )
+    .unwrap();
+    let spec = RunSpec {
+        name: "eo-pf-estimated-current".into(),
+        controller: ControllerSpec::PathFollower(Box::new(FollowerSpec { config, plan: None })),
+        scenario,
+    };
+    let result = run_one(&spec, &VehicleParams::rexrov2().unwrap(), &mut |_, _| {}).unwrap();
+    let m = &result.metrics;
+    let p = m.path.as_ref().expect("path metrics");
+    assert!(p.completed, "{p:?}");
+    assert!(p.cross_track_max_m < 0.5, "{p:?}");
+    assert!(p.ground_speed_max_mps < 0.30, "{p:?}");
+    assert_eq!((m.nonfinite_commands, m.failures), (0, 0), "{m:?}");
+    assert!(m.max_abs_command_n <= 800.0, "{m:?}");
+}
