@@ -160,9 +160,10 @@ fn beyond_section(
     let mut bounds = Vec::new();
     let mut levers = None;
     let whole = args.duration.is_none();
+    // the plans with the study's limits
+    let config = super::plan::plan_config(None, &[])?;
     if whole && followers.iter().any(|r| r.current_mps() == 0.0) {
         // the lever table's second step is the plan with the study's limits: the bound
-        let config = super::plan::plan_config(None, &[])?;
         let reference = followers[0].spec.scenario.reference.clone();
         let (mission, _) = super::plan::mission(&config, &reference, params.clone(), [0.0, 90.0])?;
         let rows = plan::levers::levers(&config, &mission, &plan::levers::LeverSteps::default())
@@ -182,8 +183,7 @@ fn beyond_section(
         ));
     }
     if whole {
-        // the bound in each current the followers ran in, with the study's limits
-        let config = super::plan::plan_config(None, &[])?;
+        // the bound in each current the followers ran in
         for r in followers.iter().filter(|r| r.current_mps() != 0.0) {
             let current = &r.spec.scenario.current;
             let (mission, _) = super::plan::mission(

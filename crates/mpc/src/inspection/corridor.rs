@@ -22,10 +22,10 @@
 //! 3-D projection (`CorridorPoint::heading_point`; with the path's heading at σ, the preset's
 //! 0.43 m turn at the end of a slope, t ≈ 394 s, was up to 3° over the band in closed loop
 //! and 5° in the plan of a trimmed vehicle; at its first-order point σ + (p − P(σ))·P′(σ),
-//! 5.4° in the plan at 0.5 m/s). The distance row is safe whatever σ is: the distance at σ is at least the
-//! distance at the projection. With the lag only penalised, σ was free to lag the vehicle: at
-//! the preset's 0.26 m corners the plan turned on the spot while σ swept the corner, 57° off
-//! the path's heading at its projection.
+//! 5.4° in the plan at 0.5 m/s). The distance row is safe whatever σ is: the distance at σ is
+//! at least the distance at the projection. With the lag only penalised, σ was free to lag the
+//! vehicle: at the preset's 0.26 m corners the plan turned on the spot while σ swept the
+//! corner, 57° off the path's heading at its projection.
 
 use trajectory::{PathGeometry, PathSample};
 
