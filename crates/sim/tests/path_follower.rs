@@ -102,6 +102,10 @@ fn bad_follower_settings_are_named() {
             "model.current_world_mps",
         ),
         ("model.estimated_current=true", "model.estimated_current"),
+        (
+            "horizon.heading_margin_deg=-1",
+            "horizon.heading_margin_deg",
+        ),
     ] {
         let e = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[set.into()])
             .expect_err(set)

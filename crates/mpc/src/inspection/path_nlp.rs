@@ -140,6 +140,11 @@ impl PathNlp {
         }
     }
 
+    /// Narrow the enforced heading band by `margin` (rad ≥ 0), to no less than half of it.
+    pub fn narrow_heading_band(&mut self, margin: f64) {
+        self.heading_band = (self.heading_band - margin).max(0.5 * self.heading_band);
+    }
+
     /// Where the heading row takes the path's heading (default: the Newton step).
     pub fn set_heading_rule(&mut self, rule: HeadingPointRule) {
         self.heading_rule = rule;

@@ -44,6 +44,10 @@ pub struct HorizonConfig {
     pub substeps: usize,
     /// The first stage with the corridor's rows.
     pub first_corridor_stage: usize,
+    /// How much narrower than the plan's the heading band is on the predicted states (°): a
+    /// margin for the model's error against the plant and the stages before the rows.
+    #[serde(default)]
+    pub heading_margin_deg: f64,
 }
 
 /// The pull to the schedule.
@@ -153,6 +157,12 @@ impl PathFollowerConfig {
                     "must be 1 to horizon.stages ({}), got {}",
                     h.stages, h.first_corridor_stage
                 ),
+            );
+        }
+        if !(h.heading_margin_deg.is_finite() && (0.0..=10.0).contains(&h.heading_margin_deg)) {
+            return bad(
+                "horizon.heading_margin_deg",
+                format!("must be 0 to 10°, got {}", h.heading_margin_deg),
             );
         }
         let w = self.guidance.weight_w_per_m2;

@@ -110,6 +110,7 @@ impl PathFollower {
         // off the path's heading on the preset (own schedule; 2.0° with this), see
         // docs/measurements/energy-optimal/water-frame.
         nlp.set_heading_rule(HeadingPointRule::FirstOrder);
+        nlp.narrow_heading_band(h.heading_margin_deg.to_radians());
         let settings = ocp::Settings {
             tol: config.solver.tol,
             max_iter: config.solver.max_iter,
