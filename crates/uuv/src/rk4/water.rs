@@ -28,7 +28,7 @@ use super::fast;
 use super::jacobian::IntervalJacobian;
 use crate::fast_model::FastModel;
 use crate::kinematics::Attitude;
-use crate::Dual;
+use crate::{Dual, Real};
 use nalgebra::SMatrix;
 
 type D3 = Dual<f64, 3>;
@@ -55,10 +55,7 @@ impl BodyCurrent {
             d.eps[a] = D3::constant(1.0);
             d
         });
-        let rot = Attitude::new(&angles).rotation();
-        let w: [D33; 3] = core::array::from_fn(|i| {
-            rot[0][i] * current[0] + rot[1][i] * current[1] + rot[2][i] * current[2]
-        });
+        let w = body_current(&angles, current);
         BodyCurrent {
             value: core::array::from_fn(|i| w[i].re.re),
             first: core::array::from_fn(|i| w[i].re.eps),
@@ -74,22 +71,38 @@ impl BodyCurrent {
     }
 }
 
-/// T(x): the twist relative to the water.
-fn to_water(x: &[f64; 12], w: &BodyCurrent) -> [f64; 12] {
+/// w(Θ) = R(Θ)ᵀ v_c in any scalar: f64 for the value path, nested duals for the derivatives.
+fn body_current<S: Real>(angles: &[S; 3], current: &[f64; 3]) -> [S; 3] {
+    let rot = Attitude::new(angles).rotation();
+    core::array::from_fn(|i| {
+        rot[0][i] * current[0] + rot[1][i] * current[1] + rot[2][i] * current[2]
+    })
+}
+
+/// w at a state's angles, without derivatives.
+fn body_current_value(state: &[f64; 12], current: &[f64; 3]) -> [f64; 3] {
+    body_current(
+        &[state[ANGLES], state[ANGLES + 1], state[ANGLES + 2]],
+        current,
+    )
+}
+
+/// T(x): the twist relative to the water (`w` is w at x).
+fn to_water(x: &[f64; 12], w: &[f64; 3]) -> [f64; 12] {
     let mut r = *x;
     for i in 0..3 {
-        r[LINEAR + i] -= w.value[i];
+        r[LINEAR + i] -= w[i];
     }
     r
 }
 
 /// G(y): back to the twist over ground (`w_end` is w at y), the position carried by the
 /// current for `dt`.
-fn from_water(y: &[f64; 12], w_end: &BodyCurrent, current: &[f64; 3], dt: f64) -> [f64; 12] {
+fn from_water(y: &[f64; 12], w_end: &[f64; 3], current: &[f64; 3], dt: f64) -> [f64; 12] {
     let mut g = *y;
     for i in 0..3 {
         g[i] += current[i] * dt;
-        g[LINEAR + i] += w_end.value[i];
+        g[LINEAR + i] += w_end[i];
     }
     g
 }
@@ -103,9 +116,10 @@ pub(crate) fn interval(
     n: usize,
     current: &[f64; 3],
 ) -> [f64; 12] {
-    let xr = to_water(x, &BodyCurrent::at(x, current));
+    // the value path (the line search's) needs no derivatives of w
+    let xr = to_water(x, &body_current_value(x, current));
     let y = fast::interval(d, &xr, u, dt, n);
-    from_water(&y, &BodyCurrent::at(&y, current), current, dt)
+    from_water(&y, &body_current_value(&y, current), current, dt)
 }
 
 /// J_G M: the linear twist's rows gain W' × the angle rows (M has `C` columns).
@@ -138,7 +152,7 @@ pub(crate) fn jacobian(
     current: &[f64; 3],
 ) -> IntervalJacobian {
     let w = BodyCurrent::at(x, current);
-    let still = fast::jacobian(d, &to_water(x, &w), u, dt, n);
+    let still = fast::jacobian(d, &to_water(x, &w.value), u, dt, n);
     let w_end = BodyCurrent::at(&still.x_next, current);
     chain_jacobian(still, &w, &w_end, current, dt)
 }
@@ -151,7 +165,7 @@ fn chain_jacobian(
     current: &[f64; 3],
     dt: f64,
 ) -> IntervalJacobian {
-    let x_next = from_water(&still.x_next, w_end, current, dt);
+    let x_next = from_water(&still.x_next, &w_end.value, current, dt);
     let (mut a, mut b) = (still.a, still.b);
     right_by_t(&mut a, w);
     left_by_g(&mut a, w_end);
@@ -170,7 +184,7 @@ pub(crate) fn jacobian_hessian(
     current: &[f64; 3],
 ) -> (IntervalJacobian, SMatrix<f64, 18, 18>) {
     let w = BodyCurrent::at(x, current);
-    let xr = to_water(x, &w);
+    let xr = to_water(x, &w.value);
     // μ = J_Gᵀ λ needs w at the end, which needs F_0's value: the value pass is cheap
     // against the Hessian's.
     let w_end = BodyCurrent::at(&fast::interval(d, &xr, u, dt, n), current);
