@@ -10,11 +10,13 @@ pub mod heading;
 pub mod limits;
 pub mod path_nlp;
 pub mod plan;
+pub mod progress;
 pub mod regularisation;
 
 pub use corridor::{CorridorPoint, StageIndex};
 pub use cost::PathCost;
 pub use energy::ThrusterPower;
 pub use limits::InspectionLimits;
-pub use path_nlp::{Ending, Guidance, PathNlp, Regularisation};
+pub use path_nlp::{Ending, PathNlp, Regularisation};
 pub use plan::{Plan, PlanError};
+pub use progress::{Deadline, Guidance};

@@ -19,6 +19,7 @@
 
 use super::corridor::{HeadingPointRule, ProjectionRows};
 use super::heading::enforced_heading_band;
+pub use super::progress::{Deadline, Guidance};
 pub use super::regularisation::Regularisation;
 use super::regularisation::REG_COLS;
 use super::{corridor, CorridorPoint, InspectionLimits, StageIndex, ThrusterPower};
@@ -53,15 +54,6 @@ pub enum Ending {
     Open,
 }
 
-/// A schedule of progress to keep up with: stage k costs `weight` (W/m²) × (σ_k − σ*_k)².
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Guidance {
-    /// σ*_k for k = 0..=N (m).
-    pub sigma: Vec<f64>,
-    /// The weight (W/m²).
-    pub weight: f64,
-}
-
 /// The NLP of a vehicle along the path.
 #[derive(Clone, Debug)]
 pub struct PathNlp {
@@ -87,6 +79,8 @@ pub struct PathNlp {
     first_corridor: usize,
     /// The progress schedule, if any.
     guidance: Option<Guidance>,
+    /// The time budget, if the horizon reaches it.
+    deadline: Option<Deadline>,
     /// The estimated disturbance as a thrust added to f in the dynamics (none: the model's
     /// own sea, `current`).
     disturbance_thrust: Option<[f64; NU]>,
@@ -133,6 +127,7 @@ impl PathNlp {
             start_sigma: 0.0,
             first_corridor: 1,
             guidance: None,
+            deadline: None,
             disturbance_thrust: None,
             heading_band,
             projection_rows: ProjectionRows::Both,
@@ -173,6 +168,11 @@ impl PathNlp {
     /// The progress schedule (its `sigma` of length N + 1), or none.
     pub fn set_guidance(&mut self, guidance: Option<Guidance>) {
         self.guidance = guidance;
+    }
+
+    /// The time budget's penalty on the stages past it, or none.
+    pub fn set_deadline(&mut self, deadline: Option<Deadline>) {
+        self.deadline = deadline;
     }
 
     /// The progress schedule's σ*, to be updated in place.
@@ -295,12 +295,11 @@ impl PathNlp {
         k >= self.first_corridor
     }
 
-    /// The guidance's weight and σ*_k at stage k ≥ 1, if any.
-    fn guidance_at(&self, k: usize) -> Option<(f64, f64)> {
-        let g = self.guidance.as_ref()?;
-        (k > 0)
-            .then(|| g.sigma.get(k).map(|s| (g.weight, *s)))
-            .flatten()
+    /// The guidance's and the deadline's value at stage k and its derivatives in σ_k, each
+    /// times the stage's weight.
+    fn progress_terms(&self, k: usize, sigma: f64) -> (f64, f64, f64) {
+        let (g, d) = (self.guidance.as_ref(), self.deadline.as_ref());
+        super::progress::terms(g, d, k, sigma, self.w())
     }
 }
 
@@ -470,12 +469,10 @@ impl OcpProblem for PathNlp {
                 }
             }
         }
-        if let Some((w, target)) = self.guidance_at(k) {
-            let e = z[SIGMA] - target;
-            value += self.w() * w * e * e;
-            if let Some(g) = grad.as_deref_mut() {
-                g[SIGMA] += self.w() * 2.0 * w * e;
-            }
+        let (v, d1, _) = self.progress_terms(k, z[SIGMA]);
+        value += v;
+        if let Some(g) = grad.as_deref_mut() {
+            g[SIGMA] += d1;
         }
         if !self.terminal(k) {
             for j in 0..NU {
@@ -516,9 +513,7 @@ impl OcpProblem for PathNlp {
                 }
             }
         }
-        if let Some((w, _)) = self.guidance_at(k) {
-            hess[at(SIGMA, SIGMA)] += self.w() * 2.0 * w;
-        }
+        hess[at(SIGMA, SIGMA)] += self.progress_terms(k, z[SIGMA]).2;
         if !self.terminal(k) {
             for j in 0..NU {
                 let (_, _, d2) = self.power.eval(z[THRUST + j]);

@@ -1,0 +1,110 @@
+//! What keeps a receding horizon's progress σ moving: the pull to a schedule ([`Guidance`])
+//! and the time budget ([`Deadline`]). Both are costs on σ_k alone, per second of a stage.
+//!
+//! The pull is quadratic, so it weakens as σ nears the schedule: where moving on costs much
+//! (holding the last metres against a strong current) the horizon may find lagging cheaper
+//! than keeping up, and with the schedule at the path's end it would stop short of it for
+//! good. The deadline is the budget's own limit ("done within T_budget") as an exact penalty:
+//! linear in the shortfall, so its pull does not fade near the end, and a cost rather than a
+//! row, so a vehicle too late to make it still has a solvable problem.
+
+/// A schedule of progress to keep up with: stage k ≥ 1 costs `weight` (W/m²) × (σ_k − σ*_k)².
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Guidance {
+    /// σ*_k for k = 0..=N (m).
+    pub sigma: Vec<f64>,
+    /// The weight (W/m²).
+    pub weight: f64,
+}
+
+/// The time budget as a cost: every stage k ≥ `from_stage` (those at or past the budget)
+/// costs `weight` (W/m) × hinge(`sigma_min` − σ_k), the hinge ½(e + √(e² + δ²)) with δ =
+/// [`HINGE_WIDTH_M`]: ≈ e when short by more than δ, ≈ 0 when past by more than δ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Deadline {
+    /// The first stage at or past the budget (≥ 1).
+    pub from_stage: usize,
+    /// The progress the budget asks for (m).
+    pub sigma_min: f64,
+    /// W per metre short of it.
+    pub weight: f64,
+}
+
+/// The hinge's width δ (m): its corner is smoothed over a centimetre.
+pub const HINGE_WIDTH_M: f64 = 0.01;
+
+/// ½(e + √(e² + δ²)) and its first two derivatives in e.
+fn hinge(e: f64) -> (f64, f64, f64) {
+    let d = HINGE_WIDTH_M;
+    let r = (e * e + d * d).sqrt();
+    (
+        0.5 * (e + r),
+        0.5 * (1.0 + e / r),
+        0.5 * d * d / (r * r * r),
+    )
+}
+
+/// The progress terms of stage `k` at σ = `sigma`, times `scale`: their value and its first
+/// two derivatives in σ.
+pub(crate) fn terms(
+    guidance: Option<&Guidance>,
+    deadline: Option<&Deadline>,
+    k: usize,
+    sigma: f64,
+    scale: f64,
+) -> (f64, f64, f64) {
+    let (mut v, mut d1, mut d2) = (0.0, 0.0, 0.0);
+    if let Some(g) = guidance.filter(|_| k > 0) {
+        if let Some(target) = g.sigma.get(k) {
+            let sw = scale * g.weight;
+            let e = sigma - target;
+            v += sw * e * e;
+            d1 += 2.0 * sw * e;
+            d2 += 2.0 * sw;
+        }
+    }
+    if let Some(dl) = deadline.filter(|d| k >= d.from_stage.max(1)) {
+        let sw = scale * dl.weight;
+        let (h, h1, h2) = hinge(dl.sigma_min - sigma);
+        v += sw * h;
+        d1 -= sw * h1;
+        d2 += sw * h2;
+    }
+    (v, d1, d2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_hinge_is_the_shortfall_away_from_its_corner_and_smooth_at_it() {
+        let (v, d1, _) = hinge(1.0);
+        assert!((v - 1.0).abs() < 1e-4 && (d1 - 1.0).abs() < 1e-4);
+        let (v, d1, _) = hinge(-1.0);
+        assert!(v < 1e-4 && d1 < 1e-4);
+        for e in [-0.03, -0.005, 0.0, 0.004, 0.02] {
+            let (v, d1, d2) = hinge(e);
+            let s = 1e-6;
+            let fd1 = (hinge(e + s).0 - hinge(e - s).0) / (2.0 * s);
+            let fd2 = (hinge(e + s).1 - hinge(e - s).1) / (2.0 * s);
+            assert!((d1 - fd1).abs() < 1e-6, "{e}: {d1} vs {fd1}");
+            assert!((d2 - fd2).abs() < 1e-4 * d2.max(1.0), "{e}: {d2} vs {fd2}");
+            assert!(v > 0.0 && v >= e);
+        }
+    }
+
+    #[test]
+    fn the_deadline_binds_only_from_its_stage_and_pulls_forward() {
+        let d = Deadline {
+            from_stage: 3,
+            sigma_min: 100.0,
+            weight: 1000.0,
+        };
+        assert_eq!(terms(None, Some(&d), 2, 99.0, 1.0), (0.0, 0.0, 0.0));
+        let (v, d1, _) = terms(None, Some(&d), 3, 99.0, 1.0);
+        assert!((v - 1000.0).abs() < 0.1 && d1 < -999.0, "{v} {d1}");
+        let (v, _, _) = terms(None, Some(&d), 4, 101.0, 1.0);
+        assert!(v < 0.1, "{v}");
+    }
+}
