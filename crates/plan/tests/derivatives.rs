@@ -61,7 +61,8 @@ fn check(current: [f64; 3]) {
 }
 
 /// As [`check`], the horizon open-ended with the corridor from stage 3, a progress schedule
-/// to follow and the first-order heading point (the path follower's problem).
+/// to follow, the time budget's penalty and the first-order heading point (the path
+/// follower's problem).
 fn check_nlp(current: [f64; 3], follower: bool) {
     // In joules: the energy's gradient then sets each block's scale, against which the
     // differences' truncation error (the path's curvature makes the regularisation strongly
@@ -84,7 +85,7 @@ fn check_nlp(current: [f64; 3], follower: bool) {
         stages,
     )
     .unwrap();
-    let nlp = if follower {
+    let mut nlp = if follower {
         let mut nlp = nlp.open(3);
         nlp.set_heading_rule(mpc::inspection::corridor::HeadingPointRule::FirstOrder);
         let sigma = (0..=stages).map(|k| 10.0 + 0.05 * k as f64).collect();
@@ -97,6 +98,16 @@ fn check_nlp(current: [f64; 3], follower: bool) {
         nlp
     };
     let (xs, us) = points(&nlp, &m, stages, 0.0);
+    if follower {
+        // the time budget's penalty from stage 20 on, its hinge's corner at stage 30's σ: the
+        // stages between short of it, those after past it
+        let sigma_min = xs[30][mpc::inspection::path_nlp::SIGMA];
+        nlp.set_deadline(Some(mpc::inspection::Deadline {
+            from_stage: 20,
+            sigma_min,
+            weight: 10_000.0,
+        }));
+    }
     let on_line = check_derivatives(&nlp, &xs, &us, STEP).unwrap();
     println!("on the centre line: {on_line:?}");
     assert!(on_line.worst() < 1e-5, "on the centre line: {on_line:?}");
@@ -119,6 +130,6 @@ fn derivatives_match_finite_differences_in_a_current() {
 }
 
 #[test]
-fn the_followers_open_horizon_and_guidance_match_finite_differences() {
+fn the_followers_open_horizon_guidance_and_deadline_match_finite_differences() {
     check_nlp([0.0; 3], true);
 }

@@ -95,6 +95,7 @@ fn bad_follower_settings_are_named() {
             "horizon.first_corridor_stage",
         ),
         ("guidance.weight_w_per_m2=-1", "guidance.weight_w_per_m2"),
+        ("guidance.deadline_w_per_m=-1", "guidance.deadline_w_per_m"),
         ("cost.thrust_eps_n=0", "cost.thrust_eps_n"),
         ("inspection.cross_track_m=nan", "inspection.cross_track_m"),
         (
@@ -195,4 +196,46 @@ fn with_the_estimated_current_in_its_model_eo_pf_covers_the_path_in_a_current() 
     assert!(p.ground_speed_max_mps < 0.30, "{p:?}");
     assert_eq!((m.nonfinite_commands, m.failures), (0, 0), "{m:?}");
     assert!(m.max_abs_command_n <= 800.0, "{m:?}");
+}
+
+/// The L path's last leg straight into a 0.9 m/s current: holding the last metres against it
+/// costs kilowatts, so the schedule's quadratic pull, fading near the path's end, leaves the
+/// vehicle short of it for good; the time budget's penalty (linear in the shortfall) takes it
+/// to the end, inside the corridor, every command finite and within the bound.
+#[test]
+fn against_a_strong_current_the_time_budgets_penalty_takes_eo_pf_to_the_paths_end() {
+    // the penalty's weight: none, or the default's
+    let run = |deadline: Option<f64>| {
+        let mut scenario = Scenario::new(ReferenceSpec::Waypoints(path_file(&format!(
+            "deadline-{deadline:?}"
+        ))));
+        scenario.duration_s = Some(45.0);
+        scenario.current = sim::scenario::CurrentSpec {
+            speed_mps: 0.9,
+            direction_deg: 270.0,
+            turn: None,
+        };
+        let mut overrides = vec!["model.current_world_mps=[0.0, -0.9, 0.0]".to_string()];
+        overrides.extend(deadline.map(|w| format!("guidance.deadline_w_per_m={w}")));
+        let config =
+            PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &overrides).unwrap();
+        let spec = RunSpec {
+            name: "eo-pf-deadline".into(),
+            controller: ControllerSpec::PathFollower(Box::new(FollowerSpec { config, plan: None })),
+            scenario,
+        };
+        run_one(&spec, &VehicleParams::rexrov2().unwrap(), &mut |_, _| {})
+            .unwrap()
+            .metrics
+    };
+    assert!(config().guidance.deadline_w_per_m > 0.0);
+    let without = run(Some(0.0));
+    let p = without.path.as_ref().expect("path metrics");
+    assert!(!p.completed, "the pull alone covered it: {p:?}");
+    let with = run(None);
+    let p = with.path.as_ref().expect("path metrics");
+    assert!(p.completed && p.completion_time_s < 40.0, "{p:?}");
+    assert!(p.cross_track_max_m < 0.5, "{p:?}");
+    assert_eq!(with.nonfinite_commands, 0, "{with:?}");
+    assert!(with.max_abs_command_n <= 800.0, "{with:?}");
 }

@@ -30,6 +30,10 @@ pub struct Deadline {
     pub weight: f64,
 }
 
+/// The path follower's deadline asks for the path's end less this (m): half the 0.1 m within
+/// which a run counts the path as covered.
+pub const END_MARGIN_M: f64 = 0.05;
+
 /// The hinge's width δ (m): its corner is smoothed over a centimetre.
 pub const HINGE_WIDTH_M: f64 = 0.01;
 

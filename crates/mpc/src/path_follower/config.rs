@@ -56,6 +56,10 @@ pub struct HorizonConfig {
 pub struct GuidanceConfig {
     /// W per m² of (σ_k − σ*_k).
     pub weight_w_per_m2: f64,
+    /// W per metre a stage at or past the time budget is short of the path's end (the
+    /// budget's penalty, [`crate::inspection::Deadline`]); 0: none.
+    #[serde(default)]
+    pub deadline_w_per_m: f64,
 }
 
 /// The solver's options.
@@ -170,6 +174,13 @@ impl PathFollowerConfig {
             return bad(
                 "guidance.weight_w_per_m2",
                 format!("must be positive, got {w}"),
+            );
+        }
+        let w = self.guidance.deadline_w_per_m;
+        if !(w.is_finite() && w >= 0.0) {
+            return bad(
+                "guidance.deadline_w_per_m",
+                format!("must be zero or positive, got {w}"),
             );
         }
         if !(self.solver.tol.is_finite() && self.solver.tol > 0.0) {

@@ -31,7 +31,8 @@ use crate::controller::{Command, CommandSource, Diagnostics, StepStatus};
 use crate::inspection::corridor::HeadingPointRule;
 use crate::inspection::corridor::ProjectionRows;
 use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
-use crate::inspection::{Guidance, PathNlp, Plan};
+use crate::inspection::progress::END_MARGIN_M;
+use crate::inspection::{Deadline, Guidance, PathNlp, Plan};
 use crate::mpc_solver::MpcError;
 use crate::sea::Sea;
 
@@ -231,6 +232,7 @@ impl PathFollower {
                 weight: self.config.guidance.weight_w_per_m2,
             })),
         }
+        self.nlp.set_deadline(self.deadline(t));
         let mut info = self.attempt(measured, &targets, t);
         let mut relaxed = false;
         // A vehicle pushed inside a corner (by a current its model does not know) may be where
@@ -282,6 +284,20 @@ impl PathFollower {
         );
         command.diagnostics.bounds_relaxed = relaxed;
         command
+    }
+
+    /// The time budget's penalty on the horizon's stages at or past it (none before the
+    /// horizon reaches the budget, or without one).
+    fn deadline(&self, t: f64) -> Option<Deadline> {
+        let budget = self.config.inspection.time_budget_s?;
+        let weight = self.config.guidance.deadline_w_per_m;
+        let (n, h) = (self.config.horizon.stages, self.config.horizon.stage_s);
+        let from = ((budget - t) / h).ceil().max(1.0);
+        (weight > 0.0 && from <= n as f64).then(|| Deadline {
+            from_stage: from as usize,
+            sigma_min: self.geometry.length() - END_MARGIN_M,
+            weight,
+        })
     }
 
     /// Whether a solve succeeded with a finite first thrust.
