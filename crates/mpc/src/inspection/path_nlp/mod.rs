@@ -17,12 +17,14 @@
 //!
 //! Stage k < N holds z = (ζ, σ, f, v) (13 states, 7 inputs), the last one (ζ, σ).
 
+mod rows;
+
 use super::corridor::{HeadingPointRule, ProjectionRows};
 use super::heading::enforced_heading_band;
 pub use super::progress::{Deadline, Guidance};
 pub use super::regularisation::Regularisation;
 use super::regularisation::REG_COLS;
-use super::{corridor, CorridorPoint, InspectionLimits, StageIndex, ThrusterPower};
+use super::{CorridorPoint, InspectionLimits, StageIndex, ThrusterPower};
 use ocp::{EvalError, OcpProblem, StageDims};
 use trajectory::PathGeometry;
 use uuv::{Model, NU, NX};
@@ -291,10 +293,6 @@ impl PathNlp {
         Ok(())
     }
 
-    fn has_corridor(&self, k: usize) -> bool {
-        k >= self.first_corridor
-    }
-
     /// The guidance's and the deadline's value at stage k and its derivatives in σ_k, each
     /// times the stage's weight.
     fn progress_terms(&self, k: usize, sigma: f64) -> (f64, f64, f64) {
@@ -309,15 +307,10 @@ impl OcpProblem for PathNlp {
     }
 
     fn dims(&self, k: usize) -> StageDims {
-        let ng = if self.has_corridor(k) {
-            corridor::ROWS
-        } else {
-            0
-        };
         StageDims {
             nx: STATES,
             nu: if self.terminal(k) { 0 } else { INPUTS },
-            ng,
+            ng: self.row_count(k),
         }
     }
 
@@ -357,21 +350,8 @@ impl OcpProblem for PathNlp {
         }
     }
 
-    fn path_bounds(&self, _k: usize, lower: &mut [f64], upper: &mut [f64]) {
-        let d = self.limits.cross_track_m;
-        let v = self.limits.max_ground_speed_mps;
-        let band = self.heading_band;
-        lower[corridor::DISTANCE] = f64::NEG_INFINITY;
-        upper[corridor::DISTANCE] = d * d;
-        lower[corridor::SPEED] = f64::NEG_INFINITY;
-        upper[corridor::SPEED] = v * v;
-        lower[corridor::HEADING] = -band;
-        upper[corridor::HEADING] = band;
-        let (lag, inside) = self.projection_rows.tolerances();
-        lower[corridor::LAG] = -lag;
-        upper[corridor::LAG] = lag;
-        lower[corridor::INSIDE] = f64::NEG_INFINITY;
-        upper[corridor::INSIDE] = inside;
+    fn path_bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
+        self.row_bounds(k, lower, upper);
     }
 
     fn dynamics(
@@ -531,25 +511,7 @@ impl OcpProblem for PathNlp {
         g: &mut [f64],
         jac: Option<&mut [f64]>,
     ) -> Result<(), EvalError> {
-        if !self.has_corridor(k) {
-            return Ok(());
-        }
-        let z = Self::stage_vector(x, u);
-        let nz = x.len() + u.len();
-        let rows = g.len();
-        let c = CorridorPoint::at(&self.geometry, IDX, &z);
-        let mut jac = jac;
-        if let Some(j) = jac.as_deref_mut() {
-            j[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
-        }
-        c.constraints(
-            &self.geometry,
-            self.heading_rule,
-            IDX,
-            &z,
-            g,
-            jac.map(|j| (j, rows)),
-        );
+        self.rows(k, x, u, g, jac);
         Ok(())
     }
 
@@ -561,19 +523,7 @@ impl OcpProblem for PathNlp {
         m: &[f64],
         hess: &mut [f64],
     ) -> Result<(), EvalError> {
-        if !self.has_corridor(k) {
-            return Ok(());
-        }
-        let z = Self::stage_vector(x, u);
-        let nz = x.len() + u.len();
-        CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(
-            &self.geometry,
-            self.heading_rule,
-            IDX,
-            &m[..corridor::ROWS],
-            hess,
-            nz,
-        );
+        self.add_rows_hessian(k, x, u, m, hess);
         Ok(())
     }
 }

@@ -1,0 +1,93 @@
+//! The path NLP's inequality rows at each stage: the corridor's ([`corridor::ROWS`]: distance,
+//! speed, heading, and the two that hold σ to the vehicle's projection) from the first
+//! corridor stage on, none before it.
+
+use super::{PathNlp, IDX};
+use crate::inspection::{corridor, CorridorPoint};
+
+impl PathNlp {
+    fn has_corridor(&self, k: usize) -> bool {
+        k >= self.first_corridor
+    }
+
+    /// The rows at stage k.
+    pub(super) fn row_count(&self, k: usize) -> usize {
+        if self.has_corridor(k) {
+            corridor::ROWS
+        } else {
+            0
+        }
+    }
+
+    /// Their bounds.
+    pub(super) fn row_bounds(&self, _k: usize, lower: &mut [f64], upper: &mut [f64]) {
+        let d = self.limits.cross_track_m;
+        let v = self.limits.max_ground_speed_mps;
+        let band = self.heading_band;
+        lower[corridor::DISTANCE] = f64::NEG_INFINITY;
+        upper[corridor::DISTANCE] = d * d;
+        lower[corridor::SPEED] = f64::NEG_INFINITY;
+        upper[corridor::SPEED] = v * v;
+        lower[corridor::HEADING] = -band;
+        upper[corridor::HEADING] = band;
+        let (lag, inside) = self.projection_rows.tolerances();
+        lower[corridor::LAG] = -lag;
+        upper[corridor::LAG] = lag;
+        lower[corridor::INSIDE] = f64::NEG_INFINITY;
+        upper[corridor::INSIDE] = inside;
+    }
+
+    /// Their values at stage k, and their Jacobian (column-major, `g.len()` rows) if asked.
+    pub(super) fn rows(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        g: &mut [f64],
+        jac: Option<&mut [f64]>,
+    ) {
+        if !self.has_corridor(k) {
+            return;
+        }
+        let z = Self::stage_vector(x, u);
+        let nz = x.len() + u.len();
+        let rows = g.len();
+        let c = CorridorPoint::at(&self.geometry, IDX, &z);
+        let mut jac = jac;
+        if let Some(j) = jac.as_deref_mut() {
+            j[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
+        }
+        c.constraints(
+            &self.geometry,
+            self.heading_rule,
+            IDX,
+            &z,
+            g,
+            jac.map(|j| (j, rows)),
+        );
+    }
+
+    /// Add Σ mᵢ ∇²gᵢ at stage k to its nz × nz block.
+    pub(super) fn add_rows_hessian(
+        &self,
+        k: usize,
+        x: &[f64],
+        u: &[f64],
+        m: &[f64],
+        hess: &mut [f64],
+    ) {
+        if !self.has_corridor(k) {
+            return;
+        }
+        let z = Self::stage_vector(x, u);
+        let nz = x.len() + u.len();
+        CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(
+            &self.geometry,
+            self.heading_rule,
+            IDX,
+            &m[..corridor::ROWS],
+            hess,
+            nz,
+        );
+    }
+}
