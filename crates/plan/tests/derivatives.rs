@@ -60,9 +60,9 @@ fn check(current: [f64; 3]) {
     check_nlp(current, false);
 }
 
-/// As [`check`], the horizon open-ended with the corridor from stage 3, a progress schedule
-/// to follow, the time budget's penalty and the first-order heading point (the path
-/// follower's problem).
+/// As [`check`], the horizon open-ended with the corridor from stage 3 (the speed row alone
+/// at stages 1 and 2), a progress schedule to follow, the time budget's penalty and the
+/// first-order heading point (the path follower's problem).
 fn check_nlp(current: [f64; 3], follower: bool) {
     // In joules: the energy's gradient then sets each block's scale, against which the
     // differences' truncation error (the path's curvature makes the regularisation strongly
@@ -87,6 +87,7 @@ fn check_nlp(current: [f64; 3], follower: bool) {
     .unwrap();
     let mut nlp = if follower {
         let mut nlp = nlp.open(3);
+        nlp.bound_speed_from(1);
         nlp.set_heading_rule(mpc::inspection::corridor::HeadingPointRule::FirstOrder);
         let sigma = (0..=stages).map(|k| 10.0 + 0.05 * k as f64).collect();
         nlp.set_guidance(Some(mpc::inspection::Guidance {

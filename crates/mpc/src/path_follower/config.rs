@@ -44,6 +44,10 @@ pub struct HorizonConfig {
     pub substeps: usize,
     /// The first stage with the corridor's rows.
     pub first_corridor_stage: usize,
+    /// The first stage with the speed row (before the corridor's other rows if earlier; none:
+    /// with them).
+    #[serde(default)]
+    pub first_speed_stage: Option<usize>,
     /// How much narrower than the plan's the heading band is on the predicted states (°): a
     /// margin for the model's error against the plant and the stages before the rows.
     #[serde(default)]
@@ -162,6 +166,17 @@ impl PathFollowerConfig {
                     h.stages, h.first_corridor_stage
                 ),
             );
+        }
+        if let Some(s) = h.first_speed_stage {
+            if !(1..=h.first_corridor_stage).contains(&s) {
+                return bad(
+                    "horizon.first_speed_stage",
+                    format!(
+                        "must be 1 to horizon.first_corridor_stage ({}), got {s}",
+                        h.first_corridor_stage
+                    ),
+                );
+            }
         }
         if !(h.heading_margin_deg.is_finite() && (0.0..=10.0).contains(&h.heading_margin_deg)) {
             return bad(

@@ -112,6 +112,9 @@ impl PathFollower {
         // docs/measurements/energy-optimal/water-frame.
         nlp.set_heading_rule(HeadingPointRule::FirstOrder);
         nlp.narrow_heading_band(h.heading_margin_deg.to_radians());
+        if let Some(first) = h.first_speed_stage {
+            nlp.bound_speed_from(first);
+        }
         let settings = ocp::Settings {
             tol: config.solver.tol,
             max_iter: config.solver.max_iter,

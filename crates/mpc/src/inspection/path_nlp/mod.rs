@@ -79,6 +79,9 @@ pub struct PathNlp {
     start_sigma: f64,
     /// The first stage with the corridor's rows (≥ 1).
     first_corridor: usize,
+    /// The first stage with the speed row (≥ 1, ≤ `first_corridor`): before the corridor's
+    /// stages it is their only row.
+    first_speed: usize,
     /// The progress schedule, if any.
     guidance: Option<Guidance>,
     /// The time budget, if the horizon reaches it.
@@ -128,6 +131,7 @@ impl PathNlp {
             ending: Ending::AtRest,
             start_sigma: 0.0,
             first_corridor: 1,
+            first_speed: 1,
             guidance: None,
             deadline: None,
             disturbance_thrust: None,
@@ -158,7 +162,15 @@ impl PathNlp {
     pub fn open(mut self, first_corridor: usize) -> PathNlp {
         self.ending = Ending::Open;
         self.first_corridor = first_corridor.clamp(1, self.stages);
+        self.first_speed = self.first_corridor;
         self
+    }
+
+    /// Bound the speed over ground from stage `first` on (≥ 1), before the corridor's other
+    /// rows if earlier than them: what the horizon's first stages leave unbounded the plant
+    /// does (the closed loop applies stage 0's thrust, which drives stages 1 and 2).
+    pub fn bound_speed_from(&mut self, first: usize) {
+        self.first_speed = first.clamp(1, self.first_corridor);
     }
 
     /// The stage-0 state (ζ, σ) of the next solve.

@@ -1,28 +1,48 @@
 //! The path NLP's inequality rows at each stage: the corridor's ([`corridor::ROWS`]: distance,
 //! speed, heading, and the two that hold σ to the vehicle's projection) from the first
-//! corridor stage on, none before it.
+//! corridor stage on; before it, from the first speed stage, the speed over ground alone
+//! (‖v‖² ≤ v_max², v the body-frame linear velocity over ground: the corridor's
+//! [`corridor::SPEED`] row), none before that.
 
 use super::{PathNlp, IDX};
 use crate::inspection::{corridor, CorridorPoint};
+use uuv::NX;
+
+/// Where the body-frame linear velocity is in z_k.
+const SPEED_COLS: std::ops::Range<usize> = IDX.zeta + 6..IDX.zeta + 9;
+
+const _: () = assert!(IDX.zeta + 9 <= NX);
 
 impl PathNlp {
     fn has_corridor(&self, k: usize) -> bool {
         k >= self.first_corridor
     }
 
+    /// Whether stage k has the speed row alone.
+    fn speed_only(&self, k: usize) -> bool {
+        k >= self.first_speed && !self.has_corridor(k)
+    }
+
     /// The rows at stage k.
     pub(super) fn row_count(&self, k: usize) -> usize {
         if self.has_corridor(k) {
             corridor::ROWS
+        } else if self.speed_only(k) {
+            1
         } else {
             0
         }
     }
 
     /// Their bounds.
-    pub(super) fn row_bounds(&self, _k: usize, lower: &mut [f64], upper: &mut [f64]) {
-        let d = self.limits.cross_track_m;
+    pub(super) fn row_bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
         let v = self.limits.max_ground_speed_mps;
+        if self.speed_only(k) {
+            lower[0] = f64::NEG_INFINITY;
+            upper[0] = v * v;
+            return;
+        }
+        let d = self.limits.cross_track_m;
         let band = self.heading_band;
         lower[corridor::DISTANCE] = f64::NEG_INFINITY;
         upper[corridor::DISTANCE] = d * d;
@@ -46,6 +66,17 @@ impl PathNlp {
         g: &mut [f64],
         jac: Option<&mut [f64]>,
     ) {
+        if self.speed_only(k) {
+            let v = &x[SPEED_COLS];
+            g[0] = v.iter().map(|c| c * c).sum();
+            if let Some(j) = jac {
+                j[..x.len() + u.len()].iter_mut().for_each(|c| *c = 0.0);
+                for (i, c) in v.iter().enumerate() {
+                    j[SPEED_COLS.start + i] = 2.0 * c;
+                }
+            }
+            return;
+        }
         if !self.has_corridor(k) {
             return;
         }
@@ -76,6 +107,13 @@ impl PathNlp {
         m: &[f64],
         hess: &mut [f64],
     ) {
+        if self.speed_only(k) {
+            let nz = x.len() + u.len();
+            for q in SPEED_COLS {
+                hess[q * nz + q] += 2.0 * m[0];
+            }
+            return;
+        }
         if !self.has_corridor(k) {
             return;
         }
