@@ -96,13 +96,15 @@ fn run_dir(out: &Path, run: &RunResult) -> PathBuf {
 /// the path. Its energy is counted to the path's end, so the extra time costs it nothing.
 const FOLLOWER_OVERRUN_S: f64 = 20.0;
 
-/// EO-PF (its embedded configuration, its own schedule) at each current of the set; on the
-/// whole mission, [`FOLLOWER_OVERRUN_S`] longer than the study's runs.
+/// EO-PF (its embedded configuration with the report's
+/// [`report::study::beyond::FOLLOWER_OVERRIDES`], its own schedule) at each
+/// current of the set; on the whole mission, [`FOLLOWER_OVERRUN_S`] longer than the study's
+/// runs.
 fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
     let config = mpc::PathFollowerConfig::with_overrides(
         mpc::path_follower::EO_PF_TOML,
         "configs/controllers/eo-pf.toml",
-        &[],
+        &report::study::beyond::FOLLOWER_OVERRIDES.map(String::from),
     )
     .map_err(|e| CliError(e.to_string()))?;
     let mut base = set.scenario.clone();

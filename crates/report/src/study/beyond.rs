@@ -45,6 +45,12 @@ fn cell(m: &Metrics) -> String {
     }
 }
 
+/// What EO-PF's runs in the report set on its embedded configuration: estimate the current
+/// and predict with it. The study's controllers know no current, and neither does EO-PF's
+/// model by default: in 0.9 m/s it then loses the path.
+pub const FOLLOWER_OVERRIDES: [&str; 2] =
+    ["estimator.enabled=true", "model.estimated_current=true"];
+
 /// The section: `study` and `follower` are (current, metrics) of CO-MPC1 and EO-PF; `bounds`
 /// the plans computed; `plan_note` says why a current has none; `corridor_m` EO-PF's corridor;
 /// `budget_s` the time budget (the reference's duration).
@@ -61,10 +67,12 @@ pub fn beyond_markdown(
         s,
         "## Beyond the study\n\n\
          The same plant, path and currents with EO-PF (`--controller eo-pf`, its own schedule, no \
-         plan; configs/controllers/eo-pf.toml; its runs go on 20 s past the reference's end) \
-         beside the study's CO-MPC1, \
+         plan; configs/controllers/eo-pf.toml with {}: it estimates the current and predicts \
+         with it, which the study's controllers do not; its runs go on 20 s past the \
+         reference's end) beside the study's CO-MPC1, \
          and the whole-mission plan's bound (`eompc plan`). Energies are to the end of the path \
-         (the run's energy when its projection reached the path's end).\n"
+         (the run's energy when its projection reached the path's end).\n",
+        FOLLOWER_OVERRIDES.map(|o| format!("`--set {o}`")).join(" ")
     );
     let _ = writeln!(
         s,
@@ -122,13 +130,8 @@ pub fn beyond_markdown(
         let off = f.path.as_ref().map_or(0.0, |p| p.cross_track_max_m);
         if off > corridor_m {
             sentences.push(format!(
-                "EO-PF left its {corridor_m} m corridor by up to {:.2} m{}.",
-                off - corridor_m,
-                if *c > 0.0 {
-                    ": its model knows no current, and its limits are hard constraints on that model"
-                } else {
-                    ""
-                }
+                "EO-PF left its {corridor_m} m corridor by up to {:.3} m.",
+                off - corridor_m
             ));
         }
         if let (Some(b), Some(m)) = (bound.filter(|b| b.violations.is_empty()), co) {
@@ -254,14 +257,14 @@ mod tests {
             "{text}"
         );
         assert!(
-            text.contains("by up to 11.50 m: its model knows no current"),
+            text.contains("left its 0.5 m corridor by up to 11.500 m."),
             "{text}"
         );
         assert!(!text.contains("less than"), "{text}");
         let short = metrics_with_path(1.0, false);
         let text = beyond_markdown(&[(0.0, &short)], &[(0.0, &short)], &[], "", 0.5, 423.0);
         assert!(
-            text.contains("neither covered the path") && !text.contains("knows no current"),
+            text.contains("neither covered the path") && !text.contains("corridor by"),
             "{text}"
         );
     }
