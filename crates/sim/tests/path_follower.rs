@@ -240,3 +240,69 @@ fn against_a_strong_current_the_time_budgets_penalty_takes_eo_pf_to_the_paths_en
     assert_eq!(with.nonfinite_commands, 0, "{with:?}");
     assert!(with.max_abs_command_n <= 800.0, "{with:?}");
 }
+
+/// Guided by a plan that runs 0.3 m below the level L path (inside the corridor), EO-PF is
+/// drawn to the plan's depth by `guidance.depth_weight_w_per_m2`; without it, only to the
+/// plan's progress, it keeps nearer the path's depth.
+#[test]
+fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
+    let file = path_file("depth");
+    let reference = ReferenceSpec::Waypoints(file.clone()).load().unwrap();
+    let traj = reference.trajectory().unwrap();
+    let geometry = trajectory::PathGeometry::from_trajectory(traj).unwrap();
+    let (h, stages) = (0.2, 200);
+    let mut plan = mpc::inspection::Plan {
+        t: Vec::new(),
+        sigma: Vec::new(),
+        states: Vec::new(),
+        thrust: Vec::new(),
+        power_w: Vec::new(),
+    };
+    for k in 0..=stages {
+        let t = k as f64 * h;
+        let sigma = (0.2 * t).min(geometry.length());
+        let at = geometry.at(sigma);
+        let mut state = [0.0; 12];
+        state[..3].copy_from_slice(&at.position);
+        state[2] -= 0.3;
+        state[5] = at.yaw;
+        plan.t.push(t);
+        plan.sigma.push(sigma);
+        plan.states.push(state);
+        if k < stages {
+            plan.thrust.push([0.0; 6]);
+            plan.power_w.push(0.0);
+        }
+    }
+    let run = |weight: Option<f64>| {
+        let mut scenario = Scenario::new(ReferenceSpec::Waypoints(file.clone()));
+        scenario.duration_s = Some(30.0);
+        let overrides: Vec<String> = weight
+            .map(|w| format!("guidance.depth_weight_w_per_m2={w}"))
+            .into_iter()
+            .collect();
+        let config =
+            PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &overrides).unwrap();
+        let spec = RunSpec {
+            name: "eo-pf-depth".into(),
+            controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
+                config,
+                plan: Some(plan.clone()),
+            })),
+            scenario,
+        };
+        let result = run_one(&spec, &VehicleParams::rexrov2().unwrap(), &mut |_, _| {}).unwrap();
+        let p = result.metrics.path.clone().expect("path metrics");
+        assert!(p.cross_track_max_m < 0.5, "{p:?}");
+        assert_eq!(result.metrics.nonfinite_commands, 0);
+        // mean distance to the plan's depth over the last 20 s
+        let rows: Vec<_> = result.log.rows.iter().filter(|r| r.t >= 10.0).collect();
+        rows.iter().map(|r| (r.state[2] + 5.3).abs()).sum::<f64>() / rows.len() as f64
+    };
+    assert!(config().guidance.depth_weight_w_per_m2 > 0.0);
+    let (pulled, free) = (run(None), run(Some(0.0)));
+    assert!(
+        pulled < 0.1 && pulled < 0.5 * free,
+        "{pulled} m against {free} m"
+    );
+}

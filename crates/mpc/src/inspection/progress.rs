@@ -8,13 +8,20 @@
 //! linear in the shortfall, so its pull does not fade near the end, and a cost rather than a
 //! row, so a vehicle too late to make it still has a solvable problem.
 
-/// A schedule of progress to keep up with: stage k ≥ 1 costs `weight` (W/m²) × (σ_k − σ*_k)².
+/// A schedule of progress to keep up with: stage k ≥ 1 costs `weight` (W/m²) × (σ_k − σ*_k)²,
+/// and, if `depths` holds stage k's, `depth_weight` (W/m²) × (z_k − z*_k)²: the plan's use of
+/// the corridor's depth, whose worth a 5 s horizon cannot see (going deep early on a descent,
+/// then letting the buoyancy lift the vehicle up the next slope).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Guidance {
     /// σ*_k for k = 0..=N (m).
     pub sigma: Vec<f64>,
     /// The weight (W/m²).
     pub weight: f64,
+    /// z*_k for k = 0..=N (world frame, up, m), or none.
+    pub depths: Vec<f64>,
+    /// Their weight (W/m²).
+    pub depth_weight: f64,
 }
 
 /// The time budget as a cost: every stage k ≥ `from_stage` (those at or past the budget)
@@ -75,6 +82,21 @@ pub(crate) fn terms(
         d2 += sw * h2;
     }
     (v, d1, d2)
+}
+
+/// The depth pull of stage `k` at depth z = `z`, times `scale`: its value and first two
+/// derivatives in z.
+pub(crate) fn depth_terms(
+    guidance: Option<&Guidance>,
+    k: usize,
+    z: f64,
+    scale: f64,
+) -> Option<(f64, f64, f64)> {
+    let g = guidance.filter(|g| k > 0 && g.depth_weight > 0.0)?;
+    let target = g.depths.get(k)?;
+    let sw = scale * g.depth_weight;
+    let e = z - target;
+    Some((sw * e * e, 2.0 * sw * e, 2.0 * sw))
 }
 
 #[cfg(test)]

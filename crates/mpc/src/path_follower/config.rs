@@ -64,6 +64,10 @@ pub struct GuidanceConfig {
     /// budget's penalty, [`crate::inspection::Deadline`]); 0: none.
     #[serde(default)]
     pub deadline_w_per_m: f64,
+    /// W per m² of (z_k − z_plan(t + k h))², with a plan: its use of the corridor's depth;
+    /// 0: none.
+    #[serde(default)]
+    pub depth_weight_w_per_m2: f64,
 }
 
 /// The solver's options.
@@ -189,6 +193,13 @@ impl PathFollowerConfig {
             return bad(
                 "guidance.weight_w_per_m2",
                 format!("must be positive, got {w}"),
+            );
+        }
+        let w = self.guidance.depth_weight_w_per_m2;
+        if !(w.is_finite() && w >= 0.0) {
+            return bad(
+                "guidance.depth_weight_w_per_m2",
+                format!("must be zero or positive, got {w}"),
             );
         }
         let w = self.guidance.deadline_w_per_m;

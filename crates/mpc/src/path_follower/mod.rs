@@ -228,12 +228,21 @@ impl PathFollower {
         targets.clear();
         targets.extend((0..=n).map(|k| self.schedule(t + k as f64 * h)));
         self.nlp.set_start(measured, self.sigma);
-        match self.nlp.guidance_mut() {
-            Some(g) => g.sigma.copy_from_slice(&targets),
-            None => self.nlp.set_guidance(Some(Guidance {
-                sigma: targets.clone(),
+        if self.nlp.guidance_mut().is_none() {
+            self.nlp.set_guidance(Some(Guidance {
+                sigma: vec![0.0; n + 1],
                 weight: self.config.guidance.weight_w_per_m2,
-            })),
+                depths: Vec::with_capacity(n + 1),
+                depth_weight: self.config.guidance.depth_weight_w_per_m2,
+            }));
+        }
+        if let Some(g) = self.nlp.guidance_mut() {
+            g.sigma.copy_from_slice(&targets);
+            g.depths.clear();
+            if let (Some(plan), true) = (&self.plan, g.depth_weight > 0.0) {
+                g.depths
+                    .extend((0..=n).map(|k| plan.state_at_time(t + k as f64 * h)[2]));
+            }
         }
         self.nlp.set_deadline(self.deadline(t));
         let mut info = self.attempt(measured, &targets, t);

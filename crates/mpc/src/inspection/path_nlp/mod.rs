@@ -466,6 +466,13 @@ impl OcpProblem for PathNlp {
         if let Some(g) = grad.as_deref_mut() {
             g[SIGMA] += d1;
         }
+        let pull = super::progress::depth_terms(self.guidance.as_ref(), k, z[2], self.w());
+        if let Some((v, d1, _)) = pull {
+            value += v;
+            if let Some(g) = grad.as_deref_mut() {
+                g[2] += d1;
+            }
+        }
         if !self.terminal(k) {
             for j in 0..NU {
                 let (p, dp, _) = self.power.eval(z[THRUST + j]);
@@ -506,6 +513,10 @@ impl OcpProblem for PathNlp {
             }
         }
         hess[at(SIGMA, SIGMA)] += self.progress_terms(k, z[SIGMA]).2;
+        let pull = super::progress::depth_terms(self.guidance.as_ref(), k, z[2], self.w());
+        if let Some((_, _, d2)) = pull {
+            hess[at(2, 2)] += d2;
+        }
         if !self.terminal(k) {
             for j in 0..NU {
                 let (_, _, d2) = self.power.eval(z[THRUST + j]);
