@@ -94,7 +94,7 @@ fn bad_follower_settings_are_named() {
             "horizon.first_corridor_stage=0",
             "horizon.first_corridor_stage",
         ),
-        ("horizon.first_speed_stage=4", "horizon.first_speed_stage"),
+        ("horizon.first_speed_stage=0", "horizon.first_speed_stage"),
         ("guidance.weight_w_per_m2=-1", "guidance.weight_w_per_m2"),
         ("guidance.deadline_w_per_m=-1", "guidance.deadline_w_per_m"),
         ("cost.thrust_eps_n=0", "cost.thrust_eps_n"),

@@ -44,8 +44,8 @@ pub struct HorizonConfig {
     pub substeps: usize,
     /// The first stage with the corridor's rows.
     pub first_corridor_stage: usize,
-    /// The first stage with the speed row (before the corridor's other rows if earlier; none:
-    /// with them).
+    /// The first stage with the speed row, if earlier than the corridor's other rows (none, or
+    /// a later stage: with them).
     #[serde(default)]
     pub first_speed_stage: Option<usize>,
     /// How much narrower than the plan's the heading band is on the predicted states (°): a
@@ -172,13 +172,10 @@ impl PathFollowerConfig {
             );
         }
         if let Some(s) = h.first_speed_stage {
-            if !(1..=h.first_corridor_stage).contains(&s) {
+            if !(1..=h.stages).contains(&s) {
                 return bad(
                     "horizon.first_speed_stage",
-                    format!(
-                        "must be 1 to horizon.first_corridor_stage ({}), got {s}",
-                        h.first_corridor_stage
-                    ),
+                    format!("must be 1 to horizon.stages ({}), got {s}", h.stages),
                 );
             }
         }
