@@ -1,5 +1,6 @@
-//! What keeps a receding horizon's progress σ moving: the pull to a schedule ([`Guidance`])
-//! and the time budget ([`Deadline`]). Both are costs on σ_k alone, per second of a stage.
+//! What keeps a receding horizon's progress σ moving: the pull to a schedule ([`Guidance`]:
+//! its σ*_k, and with a plan its depths) and the time budget ([`Deadline`]). All are costs per
+//! second of a stage, on σ_k (the depth pull on z_k).
 //!
 //! The pull is quadratic, so it weakens as σ nears the schedule: where moving on costs much
 //! (holding the last metres against a strong current) the horizon may find lagging cheaper

@@ -3,7 +3,9 @@
 //! progress σ (its projection on the path in the horizontal plane, as the rows that hold the
 //! horizon's σ define it, searched near the last one and never moving back), its progress drawn
 //! to a schedule — the plan's σ_plan(t + k h) when a plan is given, else its own ([`schedule`]:
-//! the path at the cruise speed of least energy per metre within the cap and the time budget).
+//! the path at the cruise speed of least energy per metre within the cap and the time budget);
+//! with a plan its depth is drawn to the plan's too, and the stages past the time budget pay
+//! for every metre short of the path's end ([`crate::inspection::progress`]).
 //! Energy, corridor, speed, heading and attitude limits are
 //! the plan's, so what the closed loop spends can be set against the plan's bound.
 //!
