@@ -227,9 +227,9 @@ impl CorridorPoint {
         g: &mut [f64],
         jac: Option<(&mut [f64], usize)>,
     ) {
-        let v = [z[idx.zeta + 6], z[idx.zeta + 7], z[idx.zeta + 8]];
+        let (speed2, dv) = speed_row(idx, z);
         g[DISTANCE] = self.distance2();
-        g[SPEED] = dot(&v, &v);
+        g[SPEED] = speed2;
         let point = self.heading_point(rule);
         let heading = geometry.at(point.s);
         g[HEADING] = z[idx.zeta + 5] - heading.yaw;
@@ -242,7 +242,7 @@ impl CorridorPoint {
             let yaw_rate = heading.yaw_rate;
             for i in 0..3 {
                 jac[at(DISTANCE, idx.zeta + i)] = 2.0 * e[i];
-                jac[at(SPEED, idx.zeta + 6 + i)] = 2.0 * v[i];
+                jac[at(SPEED, idx.zeta + 6 + i)] = dv[i];
                 jac[at(HEADING, idx.zeta + i)] = -yaw_rate * point.grad[i];
                 jac[at(LAG, idx.zeta + i)] = th[i];
                 jac[at(INSIDE, idx.zeta + i)] = ch[i];
@@ -274,10 +274,8 @@ impl CorridorPoint {
             hess[at(p, p)] += 2.0 * m[DISTANCE];
             hess[at(p, s)] -= 2.0 * m[DISTANCE] * t[i];
             hess[at(s, p)] -= 2.0 * m[DISTANCE] * t[i];
-            // ‖v‖²: vv = 2I
-            let q = idx.zeta + 6 + i;
-            hess[at(q, q)] += 2.0 * m[SPEED];
         }
+        add_speed_hessian(idx, m[SPEED], hess, nz);
         hess[at(s, s)] += m[DISTANCE] * (2.0 * dot(t, t) - 2.0 * dot(e, c));
         // ψ − ψ_path(s(p, σ)): −ψ″(s) ∇s ∇sᵀ − ψ′(s) ∇²s
         let point = self.heading_point(rule);
@@ -342,6 +340,21 @@ fn newton_denominator(d: f64) -> (f64, f64, f64) {
 /// the horizontal ones): −P′·P′ + e·P″ and −3 P′·P″ + e·P‴ (P⁗ = 0 on a cubic spline).
 fn lag_sigma_derivatives(e: &[f64; 3], t: &[f64; 3], c: &[f64; 3], j: &[f64; 3]) -> (f64, f64) {
     (-dot(t, t) + dot(e, c), -3.0 * dot(t, c) + dot(e, j))
+}
+
+/// The speed row ‖v‖² (v the body-frame linear velocity over ground in z) and its gradient over
+/// v (columns `idx.zeta + 6 ..= idx.zeta + 8`).
+pub fn speed_row(idx: StageIndex, z: &[f64]) -> (f64, [f64; 3]) {
+    let v = [z[idx.zeta + 6], z[idx.zeta + 7], z[idx.zeta + 8]];
+    (dot(&v, &v), v.map(|c| 2.0 * c))
+}
+
+/// Add m ∇²‖v‖² = 2m I on v's columns to the stage Hessian `hess` (nz × nz, column-major).
+pub fn add_speed_hessian(idx: StageIndex, m: f64, hess: &mut [f64], nz: usize) {
+    for i in 0..3 {
+        let q = idx.zeta + 6 + i;
+        hess[q * nz + q] += 2.0 * m;
+    }
 }
 
 fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {

@@ -192,19 +192,16 @@ impl PathFollowerConfig {
                 format!("must be positive, got {w}"),
             );
         }
-        let w = self.guidance.depth_weight_w_per_m2;
-        if !(w.is_finite() && w >= 0.0) {
-            return bad(
+        for (field, w) in [
+            (
                 "guidance.depth_weight_w_per_m2",
-                format!("must be zero or positive, got {w}"),
-            );
-        }
-        let w = self.guidance.deadline_w_per_m;
-        if !(w.is_finite() && w >= 0.0) {
-            return bad(
-                "guidance.deadline_w_per_m",
-                format!("must be zero or positive, got {w}"),
-            );
+                self.guidance.depth_weight_w_per_m2,
+            ),
+            ("guidance.deadline_w_per_m", self.guidance.deadline_w_per_m),
+        ] {
+            if !(w.is_finite() && w >= 0.0) {
+                return bad(field, format!("must be zero or positive, got {w}"));
+            }
         }
         if !(self.solver.tol.is_finite() && self.solver.tol > 0.0) {
             return bad(

@@ -114,6 +114,13 @@ impl PathFollower {
         // docs/measurements/energy-optimal/water-frame.
         nlp.set_heading_rule(HeadingPointRule::FirstOrder);
         nlp.narrow_heading_band(h.heading_margin_deg.to_radians());
+        // the schedule's σ* (and the plan's depths) are written in place at every step
+        nlp.set_guidance(Some(Guidance {
+            sigma: vec![0.0; h.stages + 1],
+            weight: config.guidance.weight_w_per_m2,
+            depths: Vec::with_capacity(h.stages + 1),
+            depth_weight: config.guidance.depth_weight_w_per_m2,
+        }));
         if let Some(first) = h.first_speed_stage {
             nlp.bound_speed_from(first);
         }
@@ -230,14 +237,6 @@ impl PathFollower {
         targets.clear();
         targets.extend((0..=n).map(|k| self.schedule(t + k as f64 * h)));
         self.nlp.set_start(measured, self.sigma);
-        if self.nlp.guidance_mut().is_none() {
-            self.nlp.set_guidance(Some(Guidance {
-                sigma: vec![0.0; n + 1],
-                weight: self.config.guidance.weight_w_per_m2,
-                depths: Vec::with_capacity(n + 1),
-                depth_weight: self.config.guidance.depth_weight_w_per_m2,
-            }));
-        }
         if let Some(g) = self.nlp.guidance_mut() {
             g.sigma.copy_from_slice(&targets);
             g.depths.clear();

@@ -6,12 +6,6 @@
 
 use super::{PathNlp, IDX};
 use crate::inspection::{corridor, CorridorPoint};
-use uuv::NX;
-
-/// Where the body-frame linear velocity is in z_k.
-const SPEED_COLS: std::ops::Range<usize> = IDX.zeta + 6..IDX.zeta + 9;
-
-const _: () = assert!(IDX.zeta + 9 <= NX);
 
 impl PathNlp {
     fn has_corridor(&self, k: usize) -> bool {
@@ -67,13 +61,11 @@ impl PathNlp {
         jac: Option<&mut [f64]>,
     ) {
         if self.speed_only(k) {
-            let v = &x[SPEED_COLS];
-            g[0] = v.iter().map(|c| c * c).sum();
+            let (speed2, dv) = corridor::speed_row(IDX, x);
+            g[0] = speed2;
             if let Some(j) = jac {
                 j[..x.len() + u.len()].iter_mut().for_each(|c| *c = 0.0);
-                for (i, c) in v.iter().enumerate() {
-                    j[SPEED_COLS.start + i] = 2.0 * c;
-                }
+                j[IDX.zeta + 6..IDX.zeta + 9].copy_from_slice(&dv);
             }
             return;
         }
@@ -108,10 +100,7 @@ impl PathNlp {
         hess: &mut [f64],
     ) {
         if self.speed_only(k) {
-            let nz = x.len() + u.len();
-            for q in SPEED_COLS {
-                hess[q * nz + q] += 2.0 * m[0];
-            }
+            corridor::add_speed_hessian(IDX, m[0], hess, x.len() + u.len());
             return;
         }
         if !self.has_corridor(k) {
