@@ -118,6 +118,8 @@ struct Scratch {
     grad_lagrangian: Vec<f64>,
     /// Over the path rows: G Δz, least-squares multipliers, y·d, the Schur right-hand side.
     rows: Vec<f64>,
+    /// The last state of a shifted point, x_N = F_{N−1}(x_{N−1}, u_{N−1}).
+    end_state: Vec<f64>,
 }
 
 impl Scratch {
@@ -125,6 +127,7 @@ impl Scratch {
         Scratch {
             grad_lagrangian: vec![0.0; layout.nz_total()],
             rows: vec![0.0; layout.ng_total()],
+            end_state: vec![0.0; layout.x(layout.horizon()).len()],
         }
     }
 }

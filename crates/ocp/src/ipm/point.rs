@@ -4,6 +4,7 @@
 use super::Solver;
 use crate::iterate::Iterate;
 use crate::layout::Layout;
+use crate::problem::OcpProblem;
 use crate::status::SolveInfo;
 
 impl Solver {
@@ -82,6 +83,25 @@ impl Solver {
             for v in [&mut it.s, &mut it.y, &mut it.vl, &mut it.vu] {
                 v.copy_within(gb..gb + ngm, ga);
             }
+        }
+    }
+
+    /// [`Solver::shift_stages`], then the last state the model's: x_N = F_{N−1}(x_{N−1},
+    /// u_{N−1}) instead of the old x_N repeated, which leaves one interval's motion as a defect
+    /// at the horizon's end. Where the dynamics cannot be evaluated there, or give a non-finite state, the repeat
+    /// stays.
+    pub fn shift_stages_simulated<P: OcpProblem + ?Sized>(&mut self, problem: &P) {
+        self.shift_stages();
+        let lay = &self.layout;
+        let n = lay.horizon();
+        if n == 0 {
+            return;
+        }
+        let z = &self.cur.z;
+        let next = &mut self.scratch.end_state;
+        let evaluated = problem.dynamics(n - 1, &z[lay.zx(n - 1)], &z[lay.zu(n - 1)], next, None);
+        if evaluated.is_ok() && next.iter().all(|v| v.is_finite()) {
+            self.cur.z[lay.zx(n)].copy_from_slice(next);
         }
     }
 
