@@ -1,7 +1,7 @@
 //! EO-PF in closed loop against the plant on a short L-shaped path: it covers the path inside
-//! the corridor and under the speed cap (measured by the path metrics, independently of the
-//! follower's own progress), every command is finite and within the bound, and a non-finite
-//! measurement is never solved on.
+//! the corridor, under the speed cap and the roll/pitch limit (measured from the log,
+//! independently of the follower's own progress), every command is finite and within the
+//! bound, a non-finite measurement is never solved on and one past the attitude limit is.
 
 use mpc::path_follower::EO_PF_TOML;
 use mpc::{CommandSource, PathFollower, PathFollowerConfig, StepStatus};
@@ -63,13 +63,15 @@ fn eo_pf_covers_a_short_path_inside_the_limits() {
     );
     assert!(p.cross_track_max_m < 0.5, "{p:?}");
     assert!(p.ground_speed_max_mps < 0.28 * 1.02, "{p:?}");
+    assert!(m.max_abs_roll_deg.max(m.max_abs_pitch_deg) < 15.0, "{m:?}");
     assert_eq!((m.nonfinite_commands, m.failures), (0, 0), "{m:?}");
     assert!(m.max_abs_command_n <= 800.0, "{m:?}");
 }
 
-#[test]
-fn a_non_finite_measurement_is_not_solved_on() {
-    let traj = sim::scenario::ReferenceSpec::Waypoints(path_file("non-finite"))
+/// EO-PF on the L path (its file named `name`) after a solved first step at rest at its start,
+/// and that state.
+fn solved_at_the_start(name: &str) -> (PathFollower, [f64; 12]) {
+    let traj = sim::scenario::ReferenceSpec::Waypoints(path_file(name))
         .load()
         .unwrap();
     let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
@@ -77,8 +79,34 @@ fn a_non_finite_measurement_is_not_solved_on() {
         PathFollower::new(config(), &VehicleParams::rexrov2().unwrap(), geometry, None).unwrap();
     let mut x = [0.0; 12];
     x[2] = -5.0;
-    let first = f.step(&x, 0.0);
-    assert_eq!(first.diagnostics.status, StepStatus::Solved);
+    assert_eq!(f.step(&x, 0.0).diagnostics.status, StepStatus::Solved);
+    (f, x)
+}
+
+/// A measured state past the roll/pitch limit (the plant pitched to 15.4° in the preset's
+/// turns in a 0.9 m/s current): x_0 is the measurement, unbounded, so the solve goes on;
+/// bounded like the other stages, x_0 = x̂ had no solution and the solve failed.
+#[test]
+fn a_vehicle_pitched_past_the_limit_is_still_solved_on() {
+    let (mut f, x) = solved_at_the_start("pitched");
+    for (step, (i, angle)) in [(4, 15.5f64), (3, -15.5)].into_iter().enumerate() {
+        let mut tilted = x;
+        tilted[i] = angle.to_radians();
+        let c = f.step(&tilted, 0.2 * (step + 1) as f64);
+        assert_eq!(
+            c.diagnostics.status,
+            StepStatus::Solved,
+            "{i}: {:?}",
+            c.diagnostics
+        );
+        assert!(!c.diagnostics.bounds_relaxed, "{i}");
+        assert!(c.thrust.iter().all(|v| v.is_finite() && v.abs() <= 800.0));
+    }
+}
+
+#[test]
+fn a_non_finite_measurement_is_not_solved_on() {
+    let (mut f, mut x) = solved_at_the_start("non-finite");
     x[7] = f64::NAN;
     let bad = f.step(&x, 0.2);
     assert_eq!(bad.diagnostics.status, StepStatus::RejectedInput);
@@ -107,6 +135,10 @@ fn bad_follower_settings_are_named() {
         (
             "horizon.heading_margin_deg=-1",
             "horizon.heading_margin_deg",
+        ),
+        (
+            "horizon.roll_pitch_margin_deg=-1",
+            "horizon.roll_pitch_margin_deg",
         ),
     ] {
         let e = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[set.into()])

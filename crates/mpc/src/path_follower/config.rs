@@ -52,6 +52,10 @@ pub struct HorizonConfig {
     /// margin for the model's error against the plant and the stages before the rows.
     #[serde(default)]
     pub heading_margin_deg: f64,
+    /// How much lower than the inspection's the roll and pitch bound is on the predicted
+    /// states (°): a margin for the model's error against the plant.
+    #[serde(default)]
+    pub roll_pitch_margin_deg: f64,
 }
 
 /// The pull to the schedule.
@@ -183,6 +187,13 @@ impl PathFollowerConfig {
             return bad(
                 "horizon.heading_margin_deg",
                 format!("must be 0 to 10°, got {}", h.heading_margin_deg),
+            );
+        }
+        if !(h.roll_pitch_margin_deg.is_finite() && (0.0..=5.0).contains(&h.roll_pitch_margin_deg))
+        {
+            return bad(
+                "horizon.roll_pitch_margin_deg",
+                format!("must be 0 to 5°, got {}", h.roll_pitch_margin_deg),
             );
         }
         let w = self.guidance.weight_w_per_m2;

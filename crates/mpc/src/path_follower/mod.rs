@@ -9,6 +9,9 @@
 //! Energy, corridor, speed, heading and attitude limits are
 //! the plan's, so what the closed loop spends can be set against the plan's bound.
 //!
+//! Each solve starts from the previous solution shifted by a stage ([`warm`]: the new last
+//! state simulated, σ on the horizon's first stages re-timed from the vehicle's projection).
+//!
 //! Failure handling says what it does: a failed solve is tried again without the row that
 //! keeps the vehicle within half a turn's radius inside a corner, then also without the one
 //! that holds σ to its projection (the step is then logged as `bounds_relaxed`); if that
@@ -18,6 +21,7 @@
 
 pub mod config;
 pub mod schedule;
+mod warm;
 
 pub use config::{PathFollowerConfig, EO_PF_TOML};
 pub use schedule::OwnSchedule;
@@ -114,6 +118,7 @@ impl PathFollower {
         // docs/measurements/energy-optimal/water-frame.
         nlp.set_heading_rule(HeadingPointRule::FirstOrder);
         nlp.narrow_heading_band(h.heading_margin_deg.to_radians());
+        nlp.narrow_attitude_bound(h.roll_pitch_margin_deg.to_radians());
         // the schedule's σ* (and the plan's depths) are written in place at every step
         nlp.set_guidance(Some(Guidance {
             sigma: vec![0.0; h.stages + 1],
@@ -325,7 +330,7 @@ impl PathFollower {
         let n = self.config.horizon.stages;
         let start = match (&self.last_good, self.has_solution) {
             (_, true) => {
-                self.solver.shift_stages();
+                self.shift_warm_start();
                 Start::WarmPrimalDual
             }
             // after a failure: the last good point, shifted by the steps since it was made

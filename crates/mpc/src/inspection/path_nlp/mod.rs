@@ -91,6 +91,8 @@ pub struct PathNlp {
     disturbance_thrust: Option<[f64; NU]>,
     /// The heading band the rows enforce at σ (rad): see [`enforced_heading_band`].
     heading_band: f64,
+    /// The roll and pitch bound on the states (rad).
+    attitude_bound: f64,
     /// Which of the rows that hold σ to the vehicle's projection bind.
     projection_rows: ProjectionRows,
     /// Where the heading row takes the path's heading.
@@ -115,6 +117,7 @@ impl PathNlp {
     ) -> PathNlp {
         let max_progress_rate = 2.0 * limits.max_ground_speed_mps + 0.5;
         let heading_band = enforced_heading_band(limits.heading_band(), &geometry);
+        let attitude_bound = limits.max_roll_pitch();
         PathNlp {
             model,
             geometry,
@@ -136,6 +139,7 @@ impl PathNlp {
             deadline: None,
             disturbance_thrust: None,
             heading_band,
+            attitude_bound,
             projection_rows: ProjectionRows::Both,
             heading_rule: HeadingPointRule::Newton,
         }
@@ -144,6 +148,12 @@ impl PathNlp {
     /// Narrow the enforced heading band by `margin` (rad ≥ 0), to no less than half of it.
     pub fn narrow_heading_band(&mut self, margin: f64) {
         self.heading_band = (self.heading_band - margin).max(0.5 * self.heading_band);
+    }
+
+    /// Narrow the roll and pitch bound on the states by `margin` (rad ≥ 0), to no less than
+    /// half of it.
+    pub fn narrow_attitude_bound(&mut self, margin: f64) {
+        self.attitude_bound = (self.attitude_bound - margin).max(0.5 * self.attitude_bound);
     }
 
     /// Where the heading row takes the path's heading (default: the Newton step).
@@ -171,6 +181,16 @@ impl PathNlp {
     /// does (the closed loop applies stage 0's thrust, which drives stages 1 and 2).
     pub fn bound_speed_from(&mut self, first: usize) {
         self.first_speed = first.clamp(1, self.first_corridor);
+    }
+
+    /// The first stage whose rows hold σ to the vehicle's projection.
+    pub fn first_corridor_stage(&self) -> usize {
+        self.first_corridor
+    }
+
+    /// The largest progress rate σ̇ (m/s).
+    pub fn max_progress_rate(&self) -> f64 {
+        self.max_progress_rate
     }
 
     /// The stage-0 state (ζ, σ) of the next solve.
@@ -334,10 +354,14 @@ impl OcpProblem for PathNlp {
     fn bounds(&self, k: usize, lower: &mut [f64], upper: &mut [f64]) {
         lower.iter_mut().for_each(|v| *v = f64::NEG_INFINITY);
         upper.iter_mut().for_each(|v| *v = f64::INFINITY);
-        let a = self.limits.max_roll_pitch();
-        for i in [3, 4] {
-            lower[i] = -a;
-            upper[i] = a;
+        // A receding horizon's x_0 is the measurement, held by x_0 = x̂: a bound on it could
+        // only make the problem infeasible when the plant is past it.
+        if !(k == 0 && self.ending == Ending::Open) {
+            let a = self.attitude_bound;
+            for i in [3, 4] {
+                lower[i] = -a;
+                upper[i] = a;
+            }
         }
         let length = self.geometry.length();
         lower[SIGMA] = -1.0;
