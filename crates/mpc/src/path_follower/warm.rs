@@ -8,9 +8,8 @@
 //! constraint violation θ (the solver's verbose log) was 0.18, 0.066 of it this σ defect and
 //! most of the rest the repeated end; with both mended 0.024, the new last stage's rows. The
 //! bench's median solve takes 9 iterations instead of 10 (docs/measurements/energy-optimal/
-//! attitude). The first
-//! steps after a shift are still short: the new last stages' lag rows (±1 mm) cut them to
-//! 1–2 % while the horizon's end settles.
+//! attitude). The first steps after a shift are still short: the new last stages' lag rows
+//! (±1 mm) cut them to 1–2 % while the horizon's end settles.
 
 use super::PathFollower;
 use crate::inspection::path_nlp::{INPUTS, SIGMA, THRUST};
