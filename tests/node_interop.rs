@@ -250,6 +250,11 @@ fn check(r: &Value, summary: &Value) {
     let mut checked = 0;
     let mut wire_latency_us = Vec::new();
     for c in cycles.iter().filter(|c| value(c, "zero_thrust") == "false") {
+        // A solve the node stopped at its deadline (wall time: a loaded machine) sent its best
+        // iterate; the replay has no deadline, so from there on the warm starts differ.
+        if value(c, "solver_deadlines_missed") != "0" {
+            break;
+        }
         assert_eq!(
             value(c, "target_source"),
             "topic",
@@ -275,8 +280,11 @@ fn check(r: &Value, summary: &Value) {
             let expected_omega = (fi.abs() / c_t).sqrt().copysign(*fi);
             assert!(
                 (omega - expected_omega).abs() <= 1e-6 * (1.0 + expected_omega.abs()),
-                "cycle {} thruster {i}: omega {omega} vs the law's {expected_omega} (f = {fi})",
+                "cycle {} thruster {i}: omega {omega} vs the law's {expected_omega} (f = {fi}; \
+                 the node's solve took {} µs, {} iterations)",
                 value(c, "cycle"),
+                value(c, "solve_time_us"),
+                value(c, "iterations"),
             );
             if i == 0 && value(c, "state_is_new") == "true" {
                 wire_latency_us.push((received - state_stamp) as f64 * 1e-3);
