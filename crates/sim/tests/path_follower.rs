@@ -140,6 +140,7 @@ fn bad_follower_settings_are_named() {
             "horizon.roll_pitch_margin_deg=-1",
             "horizon.roll_pitch_margin_deg",
         ),
+        ("guidance.finish_early_s=-1", "guidance.finish_early_s"),
     ] {
         let e = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &[set.into()])
             .expect_err(set)
@@ -276,12 +277,12 @@ fn against_a_strong_current_the_time_budgets_penalty_takes_eo_pf_to_the_paths_en
 /// Guided by a plan that runs 0.3 m below the level L path (inside the corridor), EO-PF is
 /// drawn to the plan's depth by `guidance.depth_weight_w_per_m2`; without it, only to the
 /// plan's progress, it keeps nearer the path's depth.
-#[test]
-fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
-    let file = path_file("depth");
-    let reference = ReferenceSpec::Waypoints(file.clone()).load().unwrap();
-    let traj = reference.trajectory().unwrap();
-    let geometry = trajectory::PathGeometry::from_trajectory(traj).unwrap();
+/// A 40 s plan along the path of `file` at 0.2 m/s (then holding its end), `below` m under the
+/// path, heading on the path's.
+fn plan_at_0_2_mps(file: &std::path::Path, below: f64) -> mpc::inspection::Plan {
+    let reference = ReferenceSpec::Waypoints(file.to_path_buf()).load().unwrap();
+    let geometry =
+        trajectory::PathGeometry::from_trajectory(reference.trajectory().unwrap()).unwrap();
     let (h, stages) = (0.2, 200);
     let mut plan = mpc::inspection::Plan {
         t: Vec::new(),
@@ -296,7 +297,7 @@ fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
         let at = geometry.at(sigma);
         let mut state = [0.0; 12];
         state[..3].copy_from_slice(&at.position);
-        state[2] -= 0.3;
+        state[2] -= below;
         state[5] = at.yaw;
         plan.t.push(t);
         plan.sigma.push(sigma);
@@ -306,24 +307,64 @@ fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
             plan.power_w.push(0.0);
         }
     }
+    plan
+}
+
+/// EO-PF (the defaults with `overrides`) guided by `plan` along the path of `file` for
+/// `duration_s`.
+fn guided_run(
+    file: &std::path::Path,
+    plan: &mpc::inspection::Plan,
+    overrides: &[String],
+    duration_s: f64,
+) -> sim::experiment::RunResult {
+    let mut scenario = Scenario::new(ReferenceSpec::Waypoints(file.to_path_buf()));
+    scenario.duration_s = Some(duration_s);
+    let config = PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", overrides).unwrap();
+    let spec = RunSpec {
+        name: "eo-pf-guided".into(),
+        controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
+            config,
+            plan: Some(plan.clone()),
+        })),
+        scenario,
+    };
+    run_one(&spec, &VehicleParams::rexrov2().unwrap(), &mut |_, _| {}).unwrap()
+}
+
+/// `guidance.finish_early_s` compresses the plan's schedule: 4 s early on a 40 s plan, the L path
+/// is covered about 10 % sooner than on the plan's own schedule.
+#[test]
+fn finishing_early_compresses_the_plans_schedule() {
+    let file = path_file("early");
+    let plan = plan_at_0_2_mps(&file, 0.0);
+    let covered_at = |early: f64| {
+        let set = format!("guidance.finish_early_s={early}");
+        let result = guided_run(&file, &plan, &[set], 45.0);
+        let p = result.metrics.path.clone().expect("path metrics");
+        assert!(p.completed && p.cross_track_max_m < 0.5, "{p:?}");
+        p.completion_time_s
+    };
+    let (plain, early) = (covered_at(0.0), covered_at(4.0));
+    // the schedule runs 40/36 as fast: a point of it is due 10 % sooner; the vehicle, lagging a
+    // faster schedule a little more, gains at least 60 % of that and never more
+    let due_sooner = 0.1 * plain;
+    assert!(
+        plain - early > 0.6 * due_sooner && plain - early < 1.1 * due_sooner,
+        "covered at {plain} s on the plan's schedule, {early} s on the compressed one"
+    );
+}
+
+#[test]
+fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
+    let file = path_file("depth");
+    let plan = plan_at_0_2_mps(&file, 0.3);
     let run = |weight: Option<f64>| {
-        let mut scenario = Scenario::new(ReferenceSpec::Waypoints(file.clone()));
-        scenario.duration_s = Some(30.0);
         let overrides: Vec<String> = weight
             .map(|w| format!("guidance.depth_weight_w_per_m2={w}"))
             .into_iter()
             .collect();
-        let config =
-            PathFollowerConfig::with_overrides(EO_PF_TOML, "eo-pf.toml", &overrides).unwrap();
-        let spec = RunSpec {
-            name: "eo-pf-depth".into(),
-            controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
-                config,
-                plan: Some(plan.clone()),
-            })),
-            scenario,
-        };
-        let result = run_one(&spec, &VehicleParams::rexrov2().unwrap(), &mut |_, _| {}).unwrap();
+        let result = guided_run(&file, &plan, &overrides, 30.0);
         let p = result.metrics.path.clone().expect("path metrics");
         assert!(p.cross_track_max_m < 0.5, "{p:?}");
         assert_eq!(result.metrics.nonfinite_commands, 0);

@@ -72,6 +72,10 @@ pub struct GuidanceConfig {
     /// 0: none.
     #[serde(default)]
     pub depth_weight_w_per_m2: f64,
+    /// With a plan: its schedule (σ and depth) compressed in time to end this many seconds
+    /// before its own end, a margin for the closed loop's lag behind it; 0: the plan's own.
+    #[serde(default)]
+    pub finish_early_s: f64,
 }
 
 /// The solver's options.
@@ -209,6 +213,7 @@ impl PathFollowerConfig {
                 self.guidance.depth_weight_w_per_m2,
             ),
             ("guidance.deadline_w_per_m", self.guidance.deadline_w_per_m),
+            ("guidance.finish_early_s", self.guidance.finish_early_s),
         ] {
             if !(w.is_finite() && w >= 0.0) {
                 return bad(field, format!("must be zero or positive, got {w}"));

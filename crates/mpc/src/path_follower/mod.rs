@@ -197,9 +197,21 @@ impl PathFollower {
     /// σ* at time `t` (s since the start): the plan's schedule, else the own one
     /// ([`OwnSchedule`]: the path at the cruise speed of least energy per metre within the cap
     /// and the budget, reached from rest in [`schedule::RAMP_S`]).
+    /// The plan's clock against the run's: the plan's schedule compressed to end
+    /// `guidance.finish_early_s` before its own end (1 without a plan, or if that leaves none).
+    fn plan_time_scale(&self) -> f64 {
+        let d = self.plan.as_ref().map_or(0.0, Plan::duration);
+        let early = self.config.guidance.finish_early_s;
+        if d > early && early > 0.0 {
+            d / (d - early)
+        } else {
+            1.0
+        }
+    }
+
     fn schedule(&self, t: f64) -> f64 {
         match &self.plan {
-            Some(p) => p.sigma_at_time(t),
+            Some(p) => p.sigma_at_time(t * self.plan_time_scale()),
             None => self.own.at(t),
         }
     }
@@ -242,12 +254,13 @@ impl PathFollower {
         targets.clear();
         targets.extend((0..=n).map(|k| self.schedule(t + k as f64 * h)));
         self.nlp.set_start(measured, self.sigma);
+        let scale = self.plan_time_scale();
         if let Some(g) = self.nlp.guidance_mut() {
             g.sigma.copy_from_slice(&targets);
             g.depths.clear();
             if let (Some(plan), true) = (&self.plan, g.depth_weight > 0.0) {
                 g.depths
-                    .extend((0..=n).map(|k| plan.state_at_time(t + k as f64 * h)[2]));
+                    .extend((0..=n).map(|k| plan.state_at_time((t + k as f64 * h) * scale)[2]));
             }
         }
         self.nlp.set_deadline(self.deadline(t));
