@@ -345,6 +345,31 @@ fn finishing_early_compresses_the_plans_schedule() {
         assert!(p.completed && p.cross_track_max_m < 0.5, "{p:?}");
         p.completion_time_s
     };
+    // a margin the plan cannot give is refused, naming the field
+    let geometry = trajectory::PathGeometry::from_trajectory(
+        ReferenceSpec::Waypoints(file.clone())
+            .load()
+            .unwrap()
+            .trajectory()
+            .unwrap(),
+    )
+    .unwrap();
+    let too_early = PathFollowerConfig::with_overrides(
+        EO_PF_TOML,
+        "eo-pf.toml",
+        &["guidance.finish_early_s=40".into()],
+    )
+    .unwrap();
+    let e = PathFollower::new(
+        too_early,
+        &VehicleParams::rexrov2().unwrap(),
+        geometry,
+        Some(plan.clone()),
+    )
+    .err()
+    .expect("refused")
+    .to_string();
+    assert!(e.contains("guidance.finish_early_s"), "{e}");
     let (plain, early) = (covered_at(0.0), covered_at(4.0));
     // the schedule runs 40/36 as fast: a point of it is due 10 % sooner; the vehicle, lagging a
     // faster schedule a little more, gains at least 60 % of that and never more

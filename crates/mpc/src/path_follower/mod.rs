@@ -94,6 +94,16 @@ impl PathFollower {
                     "a plan needs at least two stages".into(),
                 ));
             }
+            let early = config.guidance.finish_early_s;
+            if early >= p.duration() {
+                return Err(MpcError::Config(
+                    "guidance.finish_early_s".into(),
+                    format!(
+                        "must be shorter than the plan ({} s), got {early} s",
+                        p.duration()
+                    ),
+                ));
+            }
         }
         let model = Model::controller(params).map_err(|e| MpcError::Vehicle(e.to_string()))?;
         let hover = model.hover_thrust().unwrap_or([0.0; NU]);
@@ -198,7 +208,7 @@ impl PathFollower {
     /// ([`OwnSchedule`]: the path at the cruise speed of least energy per metre within the cap
     /// and the budget, reached from rest in [`schedule::RAMP_S`]).
     /// The plan's clock against the run's: the plan's schedule compressed to end
-    /// `guidance.finish_early_s` before its own end (1 without a plan, or if that leaves none).
+    /// `guidance.finish_early_s` before its own end (1 without a plan or without the margin).
     fn plan_time_scale(&self) -> f64 {
         let d = self.plan.as_ref().map_or(0.0, Plan::duration);
         let early = self.config.guidance.finish_early_s;
