@@ -68,13 +68,16 @@ fn eo_pf_covers_a_short_path_inside_the_limits() {
     assert!(m.max_abs_command_n <= 800.0, "{m:?}");
 }
 
+/// The path of the waypoint file `file`.
+fn geometry_of(file: &std::path::Path) -> trajectory::PathGeometry {
+    let reference = ReferenceSpec::Waypoints(file.to_path_buf()).load().unwrap();
+    trajectory::PathGeometry::from_trajectory(reference.trajectory().unwrap()).unwrap()
+}
+
 /// EO-PF on the L path (its file named `name`) after a solved first step at rest at its start,
 /// and that state.
 fn solved_at_the_start(name: &str) -> (PathFollower, [f64; 12]) {
-    let traj = sim::scenario::ReferenceSpec::Waypoints(path_file(name))
-        .load()
-        .unwrap();
-    let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
+    let geometry = geometry_of(&path_file(name));
     let mut f =
         PathFollower::new(config(), &VehicleParams::rexrov2().unwrap(), geometry, None).unwrap();
     let mut x = [0.0; 12];
@@ -161,10 +164,7 @@ fn a_vehicle_inside_a_sharp_corner_gets_a_relaxed_solve_not_a_failure() {
         [1.5, 0.6, -5.0],
         [1.5, 4.0, -5.0],
     ]);
-    let traj = ReferenceSpec::Waypoints(waypoint_file("corner", &corner))
-        .load()
-        .unwrap();
-    let geometry = trajectory::PathGeometry::from_trajectory(traj.trajectory().unwrap()).unwrap();
+    let geometry = geometry_of(&waypoint_file("corner", &corner));
     // the corner: the largest horizontal curvature
     let sigma = (0..400)
         .map(|i| i as f64 * 0.01)
@@ -280,9 +280,7 @@ fn against_a_strong_current_the_time_budgets_penalty_takes_eo_pf_to_the_paths_en
 /// A 40 s plan along the path of `file` at 0.2 m/s (then holding its end), `below` m under the
 /// path, heading on the path's.
 fn plan_at_0_2_mps(file: &std::path::Path, below: f64) -> mpc::inspection::Plan {
-    let reference = ReferenceSpec::Waypoints(file.to_path_buf()).load().unwrap();
-    let geometry =
-        trajectory::PathGeometry::from_trajectory(reference.trajectory().unwrap()).unwrap();
+    let geometry = geometry_of(file);
     let (h, stages) = (0.2, 200);
     let mut plan = mpc::inspection::Plan {
         t: Vec::new(),
@@ -346,14 +344,7 @@ fn finishing_early_compresses_the_plans_schedule() {
         p.completion_time_s
     };
     // a margin the plan cannot give is refused, naming the field
-    let geometry = trajectory::PathGeometry::from_trajectory(
-        ReferenceSpec::Waypoints(file.clone())
-            .load()
-            .unwrap()
-            .trajectory()
-            .unwrap(),
-    )
-    .unwrap();
+    let geometry = geometry_of(&file);
     let too_early = PathFollowerConfig::with_overrides(
         EO_PF_TOML,
         "eo-pf.toml",

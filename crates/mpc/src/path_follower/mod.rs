@@ -204,21 +204,19 @@ impl PathFollower {
         }
     }
 
+    /// The plan's clock against the run's: the plan's schedule compressed to end
+    /// `guidance.finish_early_s` (shorter than the plan, checked in [`PathFollower::new`]) before
+    /// its own end; 1 without a plan.
+    fn plan_time_scale(&self) -> f64 {
+        let early = self.config.guidance.finish_early_s;
+        self.plan
+            .as_ref()
+            .map_or(1.0, |p| p.duration() / (p.duration() - early))
+    }
+
     /// σ* at time `t` (s since the start): the plan's schedule, else the own one
     /// ([`OwnSchedule`]: the path at the cruise speed of least energy per metre within the cap
     /// and the budget, reached from rest in [`schedule::RAMP_S`]).
-    /// The plan's clock against the run's: the plan's schedule compressed to end
-    /// `guidance.finish_early_s` before its own end (1 without a plan or without the margin).
-    fn plan_time_scale(&self) -> f64 {
-        let d = self.plan.as_ref().map_or(0.0, Plan::duration);
-        let early = self.config.guidance.finish_early_s;
-        if d > early && early > 0.0 {
-            d / (d - early)
-        } else {
-            1.0
-        }
-    }
-
     fn schedule(&self, t: f64) -> f64 {
         match &self.plan {
             Some(p) => p.sigma_at_time(t * self.plan_time_scale()),

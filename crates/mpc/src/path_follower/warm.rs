@@ -33,10 +33,8 @@ impl PathFollower {
     fn retime_first_stages(&mut self) {
         let m = self.nlp.first_corridor_stage();
         let h = self.config.horizon.stage_s;
-        let rate_max = self.nlp.max_progress_rate();
         let start = self.sigma;
-        let end = self.solver.state(m)[SIGMA];
-        let rate = ((end - start) / (m as f64 * h)).clamp(0.0, rate_max);
+        let rate = self.progress_rate(start, self.solver.state(m)[SIGMA], m);
         for k in 0..m {
             let range = self.solver.layout().z(k);
             let zk = &mut self.solver.iterate_mut().z[range];
@@ -50,17 +48,23 @@ impl PathFollower {
     fn settle_end_sigma(&mut self) {
         let n = self.config.horizon.stages;
         let h = self.config.horizon.stage_s;
-        let rate_max = self.nlp.max_progress_rate();
         let before = self.solver.state(n - 1)[SIGMA];
         let last = self.solver.state(n);
         let p = [last[0], last[1], last[2]];
         let end = self
             .geometry
             .project_horizontal(&p, last[SIGMA], super::PROJECTION_WINDOW_M);
-        let rate = ((end - before) / h).clamp(0.0, rate_max);
+        let rate = self.progress_rate(before, end, 1);
         let (r_prev, r_last) = (self.solver.layout().z(n - 1), self.solver.layout().z(n));
         let z = &mut self.solver.iterate_mut().z;
         z[r_prev][RATE] = rate;
         z[r_last][SIGMA] = before + h * rate;
+    }
+
+    /// The even progress rate from σ = `from` to `to` over `stages` stages, within the rate's
+    /// bounds [0, σ̇_max].
+    fn progress_rate(&self, from: f64, to: f64, stages: usize) -> f64 {
+        let span = stages as f64 * self.config.horizon.stage_s;
+        ((to - from) / span).clamp(0.0, self.nlp.max_progress_rate())
     }
 }

@@ -88,8 +88,8 @@ impl Solver {
 
     /// [`Solver::shift_stages`], then the last state the model's: x_N = F_{N−1}(x_{N−1},
     /// u_{N−1}) instead of the old x_N repeated, which leaves one interval's motion as a defect
-    /// at the horizon's end. Where the dynamics cannot be evaluated there, or give a non-finite state, the repeat
-    /// stays.
+    /// at the horizon's end. Where the dynamics cannot be evaluated there, or give a non-finite
+    /// state, the repeat stays.
     pub fn shift_stages_simulated<P: OcpProblem + ?Sized>(&mut self, problem: &P) {
         self.shift_stages();
         let lay = &self.layout;
