@@ -152,6 +152,24 @@ fn bad_follower_settings_are_named() {
     }
 }
 
+/// A tolerance looser than the solver's default acceptable one (1e-6) is taken, not refused
+/// for a setting the follower's file does not have.
+#[test]
+fn a_looser_solver_tolerance_is_accepted() {
+    for tol in ["1e-4", "1e-3"] {
+        let config = PathFollowerConfig::with_overrides(
+            EO_PF_TOML,
+            "eo-pf.toml",
+            &[format!("solver.tol={tol}")],
+        )
+        .unwrap();
+        let geometry = geometry_of(&path_file(&format!("tol-{tol}")));
+        let follower =
+            PathFollower::new(config, &VehicleParams::rexrov2().unwrap(), geometry, None);
+        assert!(follower.is_ok(), "tol {tol}: {:?}", follower.err());
+    }
+}
+
 /// A sharp corner (0.23 m blend) with the vehicle 0.95 of its radius inside it, at rest on the
 /// path's heading there: the inside-of-a-turn row (r/2) cannot be met within the horizon's
 /// first stages (at 0.7 r it can, and the solve needs no relaxing), so the follower solves

@@ -141,6 +141,11 @@ impl PathFollower {
         }
         let settings = ocp::Settings {
             tol: config.solver.tol,
+            // the solver refuses an acceptable tolerance below `tol`: a looser `tol` loosens it
+            acceptable_tol: config
+                .solver
+                .tol
+                .max(ocp::Settings::default().acceptable_tol),
             max_iter: config.solver.max_iter,
             hessian: config.solver.hessian,
             mu_warm: config.solver.mu_warm,
