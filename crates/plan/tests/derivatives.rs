@@ -90,15 +90,25 @@ fn check_nlp(current: [f64; 3], follower: bool) {
         nlp.bound_speed_from(1);
         nlp.set_heading_rule(mpc::inspection::corridor::HeadingPointRule::FirstOrder);
         let sigma = (0..=stages).map(|k| 10.0 + 0.05 * k as f64).collect();
-        // the plan's depths: the path's, 0.2 m deeper
-        let depths = (0..=stages)
-            .map(|k| m.geometry.at(10.0 + 0.05 * k as f64).position[2] - 0.2)
+        // the plan's positions: the path's, 0.2 m deeper and 0.1 m off in x and y
+        let positions = (0..=stages)
+            .map(|k| {
+                let p = m.geometry.at(10.0 + 0.05 * k as f64).position;
+                [p[0] + 0.1, p[1] - 0.1, p[2] - 0.2]
+            })
             .collect();
         nlp.set_guidance(Some(mpc::inspection::Guidance {
             sigma,
             weight: 2000.0,
-            depths,
+            positions,
+            normals: (0..=stages)
+                .map(|k| {
+                    let a = 0.3 + 0.01 * k as f64;
+                    [a.cos(), a.sin()]
+                })
+                .collect(),
             depth_weight: 500.0,
+            lateral_weight: 300.0,
         }));
         nlp
     } else {

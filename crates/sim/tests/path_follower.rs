@@ -292,12 +292,9 @@ fn against_a_strong_current_the_time_budgets_penalty_takes_eo_pf_to_the_paths_en
     assert!(with.max_abs_command_n <= 800.0, "{with:?}");
 }
 
-/// Guided by a plan that runs 0.3 m below the level L path (inside the corridor), EO-PF is
-/// drawn to the plan's depth by `guidance.depth_weight_w_per_m2`; without it, only to the
-/// plan's progress, it keeps nearer the path's depth.
 /// A 40 s plan along the path of `file` at 0.2 m/s (then holding its end), `below` m under the
-/// path, heading on the path's.
-fn plan_at_0_2_mps(file: &std::path::Path, below: f64) -> mpc::inspection::Plan {
+/// path and `left` m to its left, heading on the path's.
+fn plan_at_0_2_mps(file: &std::path::Path, below: f64, left: f64) -> mpc::inspection::Plan {
     let geometry = geometry_of(file);
     let (h, stages) = (0.2, 200);
     let mut plan = mpc::inspection::Plan {
@@ -314,6 +311,9 @@ fn plan_at_0_2_mps(file: &std::path::Path, below: f64) -> mpc::inspection::Plan 
         let mut state = [0.0; 12];
         state[..3].copy_from_slice(&at.position);
         state[2] -= below;
+        let [nx, ny] = left_normal(&at.tangent);
+        state[0] += left * nx;
+        state[1] += left * ny;
         state[5] = at.yaw;
         plan.t.push(t);
         plan.sigma.push(sigma);
@@ -324,6 +324,12 @@ fn plan_at_0_2_mps(file: &std::path::Path, below: f64) -> mpc::inspection::Plan 
         }
     }
     plan
+}
+
+/// The unit horizontal normal to the left of a path's `tangent`.
+fn left_normal(tangent: &[f64; 3]) -> [f64; 2] {
+    let norm = tangent[0].hypot(tangent[1]);
+    [-tangent[1] / norm, tangent[0] / norm]
 }
 
 /// EO-PF (the defaults with `overrides`) guided by `plan` along the path of `file` for
@@ -353,7 +359,7 @@ fn guided_run(
 #[test]
 fn finishing_early_compresses_the_plans_schedule() {
     let file = path_file("early");
-    let plan = plan_at_0_2_mps(&file, 0.0);
+    let plan = plan_at_0_2_mps(&file, 0.0, 0.0);
     let covered_at = |early: f64| {
         let set = format!("guidance.finish_early_s={early}");
         let result = guided_run(&file, &plan, &[set], 45.0);
@@ -389,27 +395,73 @@ fn finishing_early_compresses_the_plans_schedule() {
     );
 }
 
-#[test]
-fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
-    let file = path_file("depth");
-    let plan = plan_at_0_2_mps(&file, 0.3);
-    let run = |weight: Option<f64>| {
-        let overrides: Vec<String> = weight
-            .map(|w| format!("guidance.depth_weight_w_per_m2={w}"))
-            .into_iter()
-            .collect();
-        let result = guided_run(&file, &plan, &overrides, 30.0);
+/// `measure` of the states from t = 10 s on of EO-PF guided by `plan` along `file` for 30 s,
+/// with the defaults (which must weigh `field`) and with `field` = 0; both keep the corridor
+/// and send finite commands.
+fn pulled_and_free(
+    file: &std::path::Path,
+    plan: &mpc::inspection::Plan,
+    field: &str,
+    measure: impl Fn(&[&[f64; 12]]) -> f64,
+) -> (f64, f64) {
+    let run = |overrides: &[String]| {
+        let result = guided_run(file, plan, overrides, 30.0);
         let p = result.metrics.path.clone().expect("path metrics");
         assert!(p.cross_track_max_m < 0.5, "{p:?}");
         assert_eq!(result.metrics.nonfinite_commands, 0);
-        // mean distance to the plan's depth over the last 20 s
-        let rows: Vec<_> = result.log.rows.iter().filter(|r| r.t >= 10.0).collect();
-        rows.iter().map(|r| (r.state[2] + 5.3).abs()).sum::<f64>() / rows.len() as f64
+        let states: Vec<_> = result
+            .log
+            .rows
+            .iter()
+            .filter(|r| r.t >= 10.0)
+            .map(|r| &r.state)
+            .collect();
+        measure(&states)
     };
+    (run(&[]), run(&[format!("guidance.{field}=0")]))
+}
+
+/// Guided by a plan that runs 0.3 m below the level L path (inside the corridor), EO-PF is
+/// drawn to the plan's depth by `guidance.depth_weight_w_per_m2`; without it, only to the
+/// plan's progress, it keeps nearer the path's depth.
+#[test]
+fn the_depth_pull_takes_eo_pf_to_the_plans_depth() {
+    let file = path_file("depth");
+    let plan = plan_at_0_2_mps(&file, 0.3, 0.0);
     assert!(config().guidance.depth_weight_w_per_m2 > 0.0);
-    let (pulled, free) = (run(None), run(Some(0.0)));
+    // mean distance to the plan's depth
+    let (pulled, free) = pulled_and_free(&file, &plan, "depth_weight_w_per_m2", |states| {
+        states.iter().map(|x| (x[2] + 5.3).abs()).sum::<f64>() / states.len() as f64
+    });
     assert!(
         pulled < 0.1 && pulled < 0.5 * free,
         "{pulled} m against {free} m"
+    );
+}
+
+/// Guided by a plan that runs 0.3 m to the left of the level L path (inside the corridor),
+/// EO-PF is drawn to the plan's line by `guidance.lateral_weight_w_per_m2`; without it it keeps
+/// nearer the path. The offset is measured from the log at the vehicle's own projection.
+#[test]
+fn the_lateral_pull_takes_eo_pf_to_the_plans_line() {
+    let file = path_file("lateral");
+    let geometry = geometry_of(&file);
+    let plan = plan_at_0_2_mps(&file, 0.0, 0.3);
+    assert!(config().guidance.lateral_weight_w_per_m2 > 0.0);
+    // mean offset to the path's left
+    let (pulled, free) = pulled_and_free(&file, &plan, "lateral_weight_w_per_m2", |states| {
+        let mut sigma = 0.0;
+        let offsets = states.iter().map(|x| {
+            let p = [x[0], x[1], x[2]];
+            sigma = geometry.project_horizontal(&p, sigma, 2.0).max(sigma);
+            let at = geometry.at(sigma);
+            let [nx, ny] = left_normal(&at.tangent);
+            (p[0] - at.position[0]) * nx + (p[1] - at.position[1]) * ny
+        });
+        offsets.sum::<f64>() / states.len() as f64
+    });
+    assert!(
+        pulled > 0.2 && free.abs() < 0.5 * pulled,
+        "{pulled} m left of the path against {free} m"
     );
 }

@@ -1,6 +1,6 @@
 //! What keeps a receding horizon's progress σ moving: the pull to a schedule ([`Guidance`]:
-//! its σ*_k, and with a plan its depths) and the time budget ([`Deadline`]). All are costs per
-//! second of a stage, on σ_k (the depth pull on z_k).
+//! its σ*_k, and with a plan its positions) and the time budget ([`Deadline`]). All are costs
+//! per second of a stage, on σ_k (the position pull on p_k).
 //!
 //! The pull is quadratic, so it weakens as σ nears the schedule: where moving on costs much
 //! (holding the last metres against a strong current) the horizon may find lagging cheaper
@@ -10,19 +10,33 @@
 //! row, so a vehicle too late to make it still has a solvable problem.
 
 /// A schedule of progress to keep up with: stage k ≥ 1 costs `weight` (W/m²) × (σ_k − σ*_k)²,
-/// and, if `depths` holds stage k's, `depth_weight` (W/m²) × (z_k − z*_k)²: the plan's use of
-/// the corridor's depth, whose worth a 5 s horizon cannot see (going deep early on a descent,
-/// then letting the buoyancy lift the vehicle up the next slope).
+/// and, if `positions` holds stage k's, `depth_weight` (W/m²) × (z_k − z*_k)² +
+/// `lateral_weight` (W/m²) × ((p_k − p*_k)·n_k)², n_k the path's horizontal normal at σ*_k: the
+/// plan's use of the corridor, whose worth a 5 s horizon cannot see (going deep early on a
+/// descent, then letting the buoyancy lift the vehicle up the next slope; its line through a
+/// corner). Across the path only: along it the pull on σ_k and the rows that hold σ_k to the
+/// vehicle's projection already keep the schedule.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Guidance {
     /// σ*_k for k = 0..=N (m).
     pub sigma: Vec<f64>,
     /// The weight (W/m²).
     pub weight: f64,
-    /// z*_k for k = 0..=N (world frame, up, m), or none.
-    pub depths: Vec<f64>,
-    /// Their weight (W/m²).
+    /// p*_k for k = 0..=N (world frame, z up, m), or none.
+    pub positions: Vec<[f64; 3]>,
+    /// n_k for k = 0..=N: unit, horizontal (x, y).
+    pub normals: Vec<[f64; 2]>,
+    /// The weight of the depth (W/m²).
     pub depth_weight: f64,
+    /// The weight of the offset across the path (W/m²).
+    pub lateral_weight: f64,
+}
+
+impl Guidance {
+    /// Whether positions are pulled to at all.
+    pub fn pulls_position(&self) -> bool {
+        self.depth_weight > 0.0 || self.lateral_weight > 0.0
+    }
 }
 
 /// The time budget as a cost: every stage k ≥ `from_stage` (those at or past the budget)
@@ -85,19 +99,34 @@ pub(crate) fn terms(
     (v, d1, d2)
 }
 
-/// The depth pull of stage `k` at depth z = `z`, times `scale`: its value and first two
-/// derivatives in z.
-pub(crate) fn depth_terms(
+/// The position pull of stage `k` at p = `p`, times `scale`: its value, its gradient in p and
+/// its Hessian (3 × 3, symmetric).
+pub(crate) fn position_terms(
     guidance: Option<&Guidance>,
     k: usize,
-    z: f64,
+    p: &[f64],
     scale: f64,
-) -> Option<(f64, f64, f64)> {
-    let g = guidance.filter(|g| k > 0 && g.depth_weight > 0.0)?;
-    let target = g.depths.get(k)?;
+) -> Option<(f64, [f64; 3], [[f64; 3]; 3])> {
+    let g = guidance.filter(|g| k > 0 && g.pulls_position())?;
+    let target = g.positions.get(k)?;
+    let e: [f64; 3] = core::array::from_fn(|i| p[i] - target[i]);
+    let (mut v, mut d1, mut d2) = (0.0, [0.0; 3], [[0.0; 3]; 3]);
     let sw = scale * g.depth_weight;
-    let e = z - target;
-    Some((sw * e * e, 2.0 * sw * e, 2.0 * sw))
+    v += sw * e[2] * e[2];
+    d1[2] = 2.0 * sw * e[2];
+    d2[2][2] = 2.0 * sw;
+    if let (Some(n), true) = (g.normals.get(k), g.lateral_weight > 0.0) {
+        let sw = scale * g.lateral_weight;
+        let across = e[0] * n[0] + e[1] * n[1];
+        v += sw * across * across;
+        for a in 0..2 {
+            d1[a] = 2.0 * sw * across * n[a];
+            for b in 0..2 {
+                d2[a][b] = 2.0 * sw * n[a] * n[b];
+            }
+        }
+    }
+    Some((v, d1, d2))
 }
 
 #[cfg(test)]

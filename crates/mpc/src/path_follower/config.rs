@@ -72,7 +72,11 @@ pub struct GuidanceConfig {
     /// 0: none.
     #[serde(default)]
     pub depth_weight_w_per_m2: f64,
-    /// With a plan: its schedule (σ and depth) compressed in time to end this many seconds
+    /// W per m² of the offset across the path from the plan's position at t + k h, with a
+    /// plan: its line through the corridor; 0: none.
+    #[serde(default)]
+    pub lateral_weight_w_per_m2: f64,
+    /// With a plan: its schedule (σ and position) compressed in time to end this many seconds
     /// before its own end, a margin for the closed loop's lag behind it; 0: the plan's own.
     #[serde(default)]
     pub finish_early_s: f64,
@@ -211,6 +215,10 @@ impl PathFollowerConfig {
             (
                 "guidance.depth_weight_w_per_m2",
                 self.guidance.depth_weight_w_per_m2,
+            ),
+            (
+                "guidance.lateral_weight_w_per_m2",
+                self.guidance.lateral_weight_w_per_m2,
             ),
             ("guidance.deadline_w_per_m", self.guidance.deadline_w_per_m),
             ("guidance.finish_early_s", self.guidance.finish_early_s),

@@ -123,18 +123,25 @@ impl PathFollower {
                 config.model.current_world_mps,
             )
             .open(h.first_corridor_stage);
-        // The first-order heading point: with the Newton step EO-PF's closed loop went 3.1°
-        // off the path's heading on the preset (own schedule; 2.0° with this), see
-        // docs/measurements/energy-optimal/water-frame.
-        nlp.set_heading_rule(HeadingPointRule::FirstOrder);
+        // The heading point one Newton step towards the 3-D projection (the plan's rule). The
+        // first-order point was EO-PF's while the corridor began at stage 3 (the Newton step
+        // went 3.1° off the path's heading then, docs/measurements/energy-optimal/water-frame);
+        // with the corridor from stage 2, its warm start and the plan's lateral pull, the
+        // first-order point took the closed loop 0.03° over the band at 0.5 m/s, the Newton
+        // point kept it at 1.31° (docs/measurements/energy-optimal/lateral). A relaxed solve
+        // (below) takes the first-order point: its σ need not be the projection, and the
+        // Newton step's ℓ is only the lag's depth part.
+        nlp.set_heading_rule(HeadingPointRule::Newton);
         nlp.narrow_heading_band(h.heading_margin_deg.to_radians());
         nlp.narrow_attitude_bound(h.roll_pitch_margin_deg.to_radians());
-        // the schedule's σ* (and the plan's depths) are written in place at every step
+        // the schedule's σ* (and the plan's positions) are written in place at every step
         nlp.set_guidance(Some(Guidance {
             sigma: vec![0.0; h.stages + 1],
             weight: config.guidance.weight_w_per_m2,
-            depths: Vec::with_capacity(h.stages + 1),
+            positions: Vec::with_capacity(h.stages + 1),
+            normals: Vec::with_capacity(h.stages + 1),
             depth_weight: config.guidance.depth_weight_w_per_m2,
+            lateral_weight: config.guidance.lateral_weight_w_per_m2,
         }));
         if let Some(first) = h.first_speed_stage {
             nlp.bound_speed_from(first);
@@ -270,10 +277,19 @@ impl PathFollower {
         let scale = self.plan_time_scale();
         if let Some(g) = self.nlp.guidance_mut() {
             g.sigma.copy_from_slice(&targets);
-            g.depths.clear();
-            if let (Some(plan), true) = (&self.plan, g.depth_weight > 0.0) {
-                g.depths
-                    .extend((0..=n).map(|k| plan.state_at_time((t + k as f64 * h) * scale)[2]));
+            g.positions.clear();
+            g.normals.clear();
+            if let (Some(plan), true) = (&self.plan, g.pulls_position()) {
+                g.positions.extend((0..=n).map(|k| {
+                    let x = plan.state_at_time((t + k as f64 * h) * scale);
+                    [x[0], x[1], x[2]]
+                }));
+                let geometry = &self.geometry;
+                g.normals.extend(targets.iter().map(|&s| {
+                    let [tx, ty, _] = geometry.at(s).tangent;
+                    let norm = tx.hypot(ty).max(1e-9);
+                    [-ty / norm, tx / norm]
+                }));
             }
         }
         self.nlp.set_deadline(self.deadline(t));
@@ -289,10 +305,12 @@ impl PathFollower {
             }
             self.has_solution = false;
             self.nlp.set_projection_rows(rows);
+            self.nlp.set_heading_rule(HeadingPointRule::FirstOrder);
             info = self.attempt(measured, &targets, t);
             relaxed = true;
         }
         self.nlp.set_projection_rows(ProjectionRows::Both);
+        self.nlp.set_heading_rule(HeadingPointRule::Newton);
         self.targets = targets;
         let thrust: [f64; NU] = core::array::from_fn(|j| self.solver.input(0)[j]);
         if !self.succeeded(&info) {

@@ -490,11 +490,11 @@ impl OcpProblem for PathNlp {
         if let Some(g) = grad.as_deref_mut() {
             g[SIGMA] += d1;
         }
-        let pull = super::progress::depth_terms(self.guidance.as_ref(), k, z[2], self.w());
+        let pull = super::progress::position_terms(self.guidance.as_ref(), k, &z[..3], self.w());
         if let Some((v, d1, _)) = pull {
             value += v;
             if let Some(g) = grad.as_deref_mut() {
-                g[2] += d1;
+                (0..3).for_each(|i| g[i] += d1[i]);
             }
         }
         if !self.terminal(k) {
@@ -537,9 +537,11 @@ impl OcpProblem for PathNlp {
             }
         }
         hess[at(SIGMA, SIGMA)] += self.progress_terms(k, z[SIGMA]).2;
-        let pull = super::progress::depth_terms(self.guidance.as_ref(), k, z[2], self.w());
+        let pull = super::progress::position_terms(self.guidance.as_ref(), k, &z[..3], self.w());
         if let Some((_, _, d2)) = pull {
-            hess[at(2, 2)] += d2;
+            for (a, row) in d2.iter().enumerate() {
+                (0..3).for_each(|b| hess[at(a, b)] += row[b]);
+            }
         }
         if !self.terminal(k) {
             for j in 0..NU {
