@@ -47,8 +47,8 @@ pub struct Args {
     /// `metadata.yaml`: `ros2 bag info/play`, Foxglove).
     #[arg(long)]
     pub mcap: bool,
-    /// Leave out the report's "Beyond the study" section (EO-PF at each current and the
-    /// plan's bound at 0 m/s).
+    /// Leave out the report's "Beyond the study" section (EO-PF at each current on its own
+    /// schedule and, on the whole mission, the plan's bound and EO-PF guided by that plan).
     #[arg(long)]
     pub no_beyond: bool,
     /// The bag time of every run's start, so the runs' bags play side by side: nanoseconds
@@ -96,17 +96,21 @@ fn run_dir(out: &Path, run: &RunResult) -> PathBuf {
 /// the path. Its energy is counted to the path's end, so the extra time costs it nothing.
 const FOLLOWER_OVERRUN_S: f64 = 20.0;
 
-/// EO-PF (its embedded configuration with the report's
-/// [`report::study::beyond::FOLLOWER_OVERRIDES`], its own schedule) at each
-/// current of the set; on the whole mission, [`FOLLOWER_OVERRUN_S`] longer than the study's
-/// runs.
-fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
-    let config = mpc::PathFollowerConfig::with_overrides(
+/// EO-PF's configuration in the report: its embedded one with the report's
+/// [`report::study::beyond::FOLLOWER_OVERRIDES`].
+fn follower_config() -> Result<mpc::PathFollowerConfig, CliError> {
+    mpc::PathFollowerConfig::with_overrides(
         mpc::path_follower::EO_PF_TOML,
         "configs/controllers/eo-pf.toml",
         &report::study::beyond::FOLLOWER_OVERRIDES.map(String::from),
     )
-    .map_err(|e| CliError(e.to_string()))?;
+    .map_err(|e| CliError(e.to_string()))
+}
+
+/// EO-PF (its [`follower_config`], its own schedule) at each current of the set; on the
+/// whole mission, [`FOLLOWER_OVERRUN_S`] longer than the study's runs.
+fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
+    let config = follower_config()?;
     let mut base = set.scenario.clone();
     if base.duration_s.is_none() {
         let reference = base.reference.load().map_err(|e| CliError(e.to_string()))?;
@@ -130,6 +134,18 @@ fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
         .collect())
 }
 
+/// EO-PF guided by `plan`, in the scenario of the own-schedule run `own`.
+fn guided_spec(own: &RunResult, plan: mpc::inspection::Plan) -> Result<RunSpec, CliError> {
+    Ok(RunSpec {
+        name: format!("eo-pf-guided-current-{:.1}", own.current_mps()),
+        controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
+            config: follower_config()?,
+            plan: Some(plan),
+        })),
+        scenario: own.spec.scenario.clone(),
+    })
+}
+
 /// The plan's row as the report's bound at `current_mps`.
 fn bound_of(current_mps: f64, row: &plan::levers::LeverRow) -> report::study::beyond::PlanBound {
     report::study::beyond::PlanBound {
@@ -142,13 +158,16 @@ fn bound_of(current_mps: f64, row: &plan::levers::LeverRow) -> report::study::be
     }
 }
 
-/// The report's "Beyond the study": CO-MPC1 against EO-PF, and the plan's bound in each of
-/// their currents when the runs are the whole mission.
+/// The report's "Beyond the study": CO-MPC1 against EO-PF, and when the runs are the whole
+/// mission the plan's bound in each of their currents and EO-PF guided by that plan (run here,
+/// `jobs` at a time, and written beside the other runs).
 fn beyond_section(
     args: &Args,
     study: &[RunResult],
     followers: &[RunResult],
     params: &uuv::VehicleParams,
+    jobs: usize,
+    start_time_ns: u64,
 ) -> Result<String, CliError> {
     let co: Vec<(f64, &sim::closed_loop::Metrics)> = study
         .iter()
@@ -160,17 +179,23 @@ fn beyond_section(
         .map(|r| (r.current_mps(), &r.metrics))
         .collect();
     let mut bounds = Vec::new();
+    let mut guided_specs = Vec::new();
     let mut levers = None;
     let whole = args.duration.is_none();
     // the plans with the study's limits
     let config = super::plan::plan_config(None, &[])?;
-    if whole && followers.iter().any(|r| r.current_mps() == 0.0) {
+    let still = followers.iter().find(|r| r.current_mps() == 0.0);
+    if let (true, Some(own)) = (whole, still) {
         // the lever table's second step is the plan with the study's limits: the bound
-        let reference = followers[0].spec.scenario.reference.clone();
+        let reference = own.spec.scenario.reference.clone();
         let (mission, _) = super::plan::mission(&config, &reference, params.clone(), [0.0, 90.0])?;
-        let rows = plan::levers::levers(&config, &mission, &plan::levers::LeverSteps::default())
-            .map_err(|e| CliError(e.to_string()))?;
+        let mut rows =
+            plan::levers::levers(&config, &mission, &plan::levers::LeverSteps::default())
+                .map_err(|e| CliError(e.to_string()))?;
         bounds.push(bound_of(0.0, &rows[1]));
+        if let Some(plan) = rows[1].plan.take() {
+            guided_specs.push(guided_spec(own, plan)?);
+        }
         let baseline = co
             .iter()
             .find(|(c, _)| *c == 0.0)
@@ -194,11 +219,29 @@ fn beyond_section(
                 params.clone(),
                 [current.speed_mps, current.direction_deg],
             )?;
-            let row = plan::levers::plan_row("bound", String::new(), &config, &mission)
+            let mut row = plan::levers::plan_row("bound", String::new(), &config, &mission)
                 .map_err(|e| CliError(e.to_string()))?;
             bounds.push(bound_of(current.speed_mps, &row));
+            if let Some(plan) = row.plan.take() {
+                guided_specs.push(guided_spec(r, plan)?);
+            }
         }
     }
+    let guided: Vec<RunResult> = run_all(&guided_specs, params, jobs, &|| {})
+        .into_iter()
+        .collect::<Result<_, _>>()
+        .map_err(|e| CliError(e.to_string()))?;
+    for r in &guided {
+        let dir = run_dir(&args.out, r);
+        write_run(&dir, &r.log, &r.metrics, None)?;
+        if args.mcap {
+            write_run_bag(&dir.join(BAG_DIR), &r.log, params, start_time_ns)?;
+        }
+    }
+    let pf_guided: Vec<(f64, &sim::closed_loop::Metrics)> = guided
+        .iter()
+        .map(|r| (r.current_mps(), &r.metrics))
+        .collect();
     let note = if whole {
         "not planned"
     } else {
@@ -213,8 +256,9 @@ fn beyond_section(
         .and_then(|r| r.spec.scenario.reference.load().ok())
         .and_then(|r| r.duration())
         .unwrap_or(f64::INFINITY);
-    let mut section =
-        report::study::beyond::beyond_markdown(&co, &pf, &bounds, note, corridor, budget);
+    let mut section = report::study::beyond::beyond_markdown(
+        &co, &pf, &pf_guided, &bounds, note, corridor, budget,
+    );
     if let Some(levers) = levers {
         section.push('\n');
         section.push_str(&levers);
@@ -268,7 +312,14 @@ pub fn run(args: Args) -> Result<(), CliError> {
         }
     }
     let beyond_markdown = if beyond {
-        Some(beyond_section(&args, &runs, &followers, &params)?)
+        Some(beyond_section(
+            &args,
+            &runs,
+            &followers,
+            &params,
+            jobs,
+            start_time_ns,
+        )?)
     } else {
         None
     };

@@ -63,6 +63,9 @@ pub struct LeverRow {
     pub kkt_residual: f64,
     /// Wall time of the plan (s).
     pub solve_time_s: f64,
+    /// The plan itself, for a closed loop to follow (not in the table's JSON).
+    #[serde(skip)]
+    pub plan: Option<mpc::inspection::Plan>,
 }
 
 /// Plan each step of the lever table for `mission` (its current included). Every step's
@@ -106,6 +109,7 @@ pub fn plan_row(
         violations: check.violations(&config.inspection, mission.time_budget_s, 1e-6),
         kkt_residual: crate::summary::kkt_residual(&out.solved.kkt),
         solve_time_s: out.solve_time_s,
+        plan: Some(out.solved.plan),
     })
 }
 
@@ -247,6 +251,7 @@ mod tests {
             violations: Vec::new(),
             kkt_residual: 1e-9,
             solve_time_s: 1.0,
+            plan: None,
         }
     }
 
