@@ -160,7 +160,7 @@ fn bound_of(current_mps: f64, row: &plan::levers::LeverRow) -> report::study::be
 
 /// The report's "Beyond the study": CO-MPC1 against EO-PF, and when the runs are the whole
 /// mission the plan's bound in each of their currents and EO-PF guided by that plan (run here,
-/// `jobs` at a time, and written beside the other runs).
+/// `jobs` at a time, and written beside the other runs); with the number of guided runs.
 fn beyond_section(
     args: &Args,
     study: &[RunResult],
@@ -168,7 +168,7 @@ fn beyond_section(
     params: &uuv::VehicleParams,
     jobs: usize,
     start_time_ns: u64,
-) -> Result<String, CliError> {
+) -> Result<(String, usize), CliError> {
     let co: Vec<(f64, &sim::closed_loop::Metrics)> = study
         .iter()
         .filter(|r| r.variant() == Some(Variant::CoMpc1))
@@ -263,7 +263,7 @@ fn beyond_section(
         section.push('\n');
         section.push_str(&levers);
     }
-    Ok(section)
+    Ok((section, guided.len()))
 }
 
 /// Run `eompc reproduce`.
@@ -311,18 +311,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
             write_run_bag(&dir.join(BAG_DIR), &r.log, &params, start_time_ns)?;
         }
     }
-    let beyond_markdown = if beyond {
-        Some(beyond_section(
-            &args,
-            &runs,
-            &followers,
-            &params,
-            jobs,
-            start_time_ns,
-        )?)
-    } else {
-        None
-    };
+    // the study's runs are written before the plans start, so that a plan's error loses none
     for r in &runs {
         let dir = run_dir(&args.out, r);
         write_run(&dir, &r.log, &r.metrics, r.controller_config())?;
@@ -330,6 +319,15 @@ pub fn run(args: Args) -> Result<(), CliError> {
             write_run_bag(&dir.join(BAG_DIR), &r.log, &params, start_time_ns)?;
         }
     }
+    let beyond_started = Instant::now();
+    let (beyond_markdown, guided_count) = if beyond {
+        let (section, guided) =
+            beyond_section(&args, &runs, &followers, &params, jobs, start_time_ns)?;
+        (Some(section), guided)
+    } else {
+        (None, 0)
+    };
+    let beyond_wall = beyond_started.elapsed().as_secs_f64();
     let metrics: Vec<_> = runs.iter().map(|r| &r.metrics).collect();
     write_atomically(&args.out.join("summary.json"), &json(&metrics)?)?;
     let lines: Vec<String> = runs
@@ -354,16 +352,24 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let context = report::study::write::RunContext {
         command: std::env::args().collect::<Vec<_>>().join(" "),
         overrides: args.set.clone(),
-        wall_s: wall,
+        wall_s: wall + beyond_wall,
         jobs,
         beyond_markdown,
     };
     let report_path = report::study::write::write_study(&args.out, runs, &params, &context)
         .map_err(|e| CliError(e.to_string()))?;
     println!(
-        "{n} runs of the study{} in {wall:.1} s wall time ({jobs} jobs) → {}",
+        "{n} runs of the study{} in {wall:.1} s wall time ({jobs} jobs){} → {}",
         if follower_count > 0 {
             format!(" and {follower_count} of EO-PF")
+        } else {
+            String::new()
+        },
+        if guided_count > 0 {
+            format!(
+                "; \"Beyond the study\"'s plans and {guided_count} runs of EO-PF guided by them \
+                 in {beyond_wall:.1} s"
+            )
         } else {
             String::new()
         },

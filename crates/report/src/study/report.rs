@@ -18,7 +18,7 @@ pub struct ReportContext {
     pub command: String,
     /// Bullet list: vehicle, plant, trajectory, controllers, options, currents.
     pub setup_markdown: String,
-    /// Wall time of all runs (s) and the number of parallel jobs.
+    /// Wall time of all runs, and of the plans of "Beyond the study" if it was run (s).
     pub wall_s: f64,
     /// Parallel jobs.
     pub jobs: usize,
@@ -49,7 +49,7 @@ pub fn write_report(
         context.command,
         reproduction.runs().len(),
         if context.beyond_markdown.is_some() {
-            " and those of \"Beyond the study\""
+            " and \"Beyond the study\" (its runs and any plans)"
         } else {
             ""
         },

@@ -22,7 +22,7 @@ pub struct RunContext {
     pub command: String,
     /// The `--set` overrides of every controller.
     pub overrides: Vec<String>,
-    /// Wall time of all runs (s).
+    /// Wall time of all runs, and of the plans of "Beyond the study" if it was run (s).
     pub wall_s: f64,
     /// Parallel jobs.
     pub jobs: usize,
