@@ -134,16 +134,20 @@ fn follower_specs(set: &ScenarioSet) -> Result<Vec<RunSpec>, CliError> {
         .collect())
 }
 
-/// EO-PF guided by `plan`, in the scenario of the own-schedule run `own`.
-fn guided_spec(own: &RunResult, plan: mpc::inspection::Plan) -> Result<RunSpec, CliError> {
-    Ok(RunSpec {
+/// EO-PF with `config` guided by `plan`, in the scenario of the own-schedule run `own`.
+fn guided_spec(
+    own: &RunResult,
+    config: &mpc::PathFollowerConfig,
+    plan: mpc::inspection::Plan,
+) -> RunSpec {
+    RunSpec {
         name: format!("eo-pf-guided-current-{:.1}", own.current_mps()),
         controller: ControllerSpec::PathFollower(Box::new(FollowerSpec {
-            config: follower_config()?,
+            config: config.clone(),
             plan: Some(plan),
         })),
         scenario: own.spec.scenario.clone(),
-    })
+    }
 }
 
 /// The plan's row as the report's bound at `current_mps`.
@@ -180,6 +184,7 @@ fn beyond_section(
         .collect();
     let mut bounds = Vec::new();
     let mut guided_specs = Vec::new();
+    let follower = follower_config()?;
     let mut levers = None;
     let whole = args.duration.is_none();
     // the plans with the study's limits
@@ -194,7 +199,7 @@ fn beyond_section(
                 .map_err(|e| CliError(e.to_string()))?;
         bounds.push(bound_of(0.0, &rows[1]));
         if let Some(plan) = rows[1].plan.take() {
-            guided_specs.push(guided_spec(own, plan)?);
+            guided_specs.push(guided_spec(own, &follower, plan));
         }
         let baseline = co
             .iter()
@@ -223,7 +228,7 @@ fn beyond_section(
                 .map_err(|e| CliError(e.to_string()))?;
             bounds.push(bound_of(current.speed_mps, &row));
             if let Some(plan) = row.plan.take() {
-                guided_specs.push(guided_spec(r, plan)?);
+                guided_specs.push(guided_spec(r, &follower, plan));
             }
         }
     }

@@ -311,7 +311,7 @@ fn plan_at_0_2_mps(file: &std::path::Path, below: f64, left: f64) -> mpc::inspec
         let mut state = [0.0; 12];
         state[..3].copy_from_slice(&at.position);
         state[2] -= below;
-        let [nx, ny] = left_normal(&at.tangent);
+        let [nx, ny] = at.horizontal_normal();
         state[0] += left * nx;
         state[1] += left * ny;
         state[5] = at.yaw;
@@ -324,12 +324,6 @@ fn plan_at_0_2_mps(file: &std::path::Path, below: f64, left: f64) -> mpc::inspec
         }
     }
     plan
-}
-
-/// The unit horizontal normal to the left of a path's `tangent`.
-fn left_normal(tangent: &[f64; 3]) -> [f64; 2] {
-    let norm = tangent[0].hypot(tangent[1]);
-    [-tangent[1] / norm, tangent[0] / norm]
 }
 
 /// EO-PF (the defaults with `overrides`) guided by `plan` along the path of `file` for
@@ -455,7 +449,7 @@ fn the_lateral_pull_takes_eo_pf_to_the_plans_line() {
             let p = [x[0], x[1], x[2]];
             sigma = geometry.project_horizontal(&p, sigma, 2.0).max(sigma);
             let at = geometry.at(sigma);
-            let [nx, ny] = left_normal(&at.tangent);
+            let [nx, ny] = at.horizontal_normal();
             (p[0] - at.position[0]) * nx + (p[1] - at.position[1]) * ny
         });
         offsets.sum::<f64>() / states.len() as f64

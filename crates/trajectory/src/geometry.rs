@@ -120,6 +120,17 @@ pub struct PathSample {
     pub yaw_curvature: f64,
 }
 
+impl PathSample {
+    /// The unit normal to the left of the tangent in the horizontal plane (x, y); on a
+    /// vertical stretch (no horizontal tangent) the tangent's horizontal part is kept from
+    /// below, so the result stays finite.
+    pub fn horizontal_normal(&self) -> [f64; 2] {
+        let [tx, ty, _] = self.tangent;
+        let norm = tx.hypot(ty).max(1e-9);
+        [-ty / norm, tx / norm]
+    }
+}
+
 /// Why a geometry cannot be built.
 #[derive(Debug, Clone, PartialEq)]
 pub enum GeometryError {

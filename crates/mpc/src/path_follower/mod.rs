@@ -129,8 +129,7 @@ impl PathFollower {
         // with the corridor from stage 2, its warm start and the plan's lateral pull, the
         // first-order point took the closed loop 0.03° over the band at 0.5 m/s, the Newton
         // point kept it at 1.31° (docs/measurements/energy-optimal/lateral). A relaxed solve
-        // (below) takes the first-order point: its σ need not be the projection, and the
-        // Newton step's ℓ is only the lag's depth part.
+        // (below) takes the first-order point (`PathNlp::set_heading_rule`).
         nlp.set_heading_rule(HeadingPointRule::Newton);
         nlp.narrow_heading_band(h.heading_margin_deg.to_radians());
         nlp.narrow_attitude_bound(h.roll_pitch_margin_deg.to_radians());
@@ -285,11 +284,8 @@ impl PathFollower {
                     [x[0], x[1], x[2]]
                 }));
                 let geometry = &self.geometry;
-                g.normals.extend(targets.iter().map(|&s| {
-                    let [tx, ty, _] = geometry.at(s).tangent;
-                    let norm = tx.hypot(ty).max(1e-9);
-                    [-ty / norm, tx / norm]
-                }));
+                g.normals
+                    .extend(targets.iter().map(|&s| geometry.at(s).horizontal_normal()));
             }
         }
         self.nlp.set_deadline(self.deadline(t));
@@ -305,12 +301,10 @@ impl PathFollower {
             }
             self.has_solution = false;
             self.nlp.set_projection_rows(rows);
-            self.nlp.set_heading_rule(HeadingPointRule::FirstOrder);
             info = self.attempt(measured, &targets, t);
             relaxed = true;
         }
         self.nlp.set_projection_rows(ProjectionRows::Both);
-        self.nlp.set_heading_rule(HeadingPointRule::Newton);
         self.targets = targets;
         let thrust: [f64; NU] = core::array::from_fn(|j| self.solver.input(0)[j]);
         if !self.succeeded(&info) {

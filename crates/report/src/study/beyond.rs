@@ -51,63 +51,74 @@ fn cell(m: &Metrics) -> String {
 pub const FOLLOWER_OVERRIDES: [&str; 2] =
     ["estimator.enabled=true", "model.estimated_current=true"];
 
-/// What the runs say against CO-MPC1 (`co`), the budget, the corridor and the bound: `who` ran
-/// `f` at current `c`.
-#[allow(clippy::too_many_arguments)]
-fn run_sentences(
-    who: &str,
+/// What a follower's run at one current is judged against.
+#[derive(Clone, Copy)]
+struct Yardstick<'a> {
+    /// The current (m/s).
     c: f64,
-    f: &Metrics,
-    co: Option<&Metrics>,
-    bound: Option<&PlanBound>,
+    /// CO-MPC1's run there.
+    co: Option<&'a Metrics>,
+    /// The plan's bound there.
+    bound: Option<&'a PlanBound>,
     corridor_m: f64,
     budget_s: f64,
-    sentences: &mut Vec<String>,
-) {
-    match (co.and_then(to_end), to_end(f)) {
-        (Some(a), Some(b)) => sentences.push(format!(
-            "At {c:.1} m/s {who} needs {:.1} % {} than CO-MPC1 to cover the path.",
-            100.0 * (a - b).abs() / a,
-            if b < a { "less" } else { "more" }
-        )),
-        (Some(_), None) => sentences.push(format!(
-            "At {c:.1} m/s {who} did not cover the path; CO-MPC1 did."
-        )),
-        (None, Some(_)) => sentences.push(format!(
-            "At {c:.1} m/s {who} covered the path and CO-MPC1 did not (within 0.1 m of its end \
-             when its run stopped)."
-        )),
-        (None, None) => sentences.push(format!(
-            "At {c:.1} m/s neither {who} nor CO-MPC1 covered the path within the run."
-        )),
-    }
-    if let Some(p) = f.path.as_ref().filter(|p| p.completed) {
-        if p.completion_time_s > budget_s {
+}
+
+impl Yardstick<'_> {
+    /// What `who`'s run `f` says against CO-MPC1, the budget, the corridor and the bound.
+    fn judge(&self, who: &str, f: &Metrics, sentences: &mut Vec<String>) {
+        let Yardstick {
+            c,
+            co,
+            bound,
+            corridor_m,
+            budget_s,
+        } = *self;
+        match (co.and_then(to_end), to_end(f)) {
+            (Some(a), Some(b)) => sentences.push(format!(
+                "At {c:.1} m/s {who} needs {:.1} % {} than CO-MPC1 to cover the path.",
+                100.0 * (a - b).abs() / a,
+                if b < a { "less" } else { "more" }
+            )),
+            (Some(_), None) => sentences.push(format!(
+                "At {c:.1} m/s {who} did not cover the path; CO-MPC1 did."
+            )),
+            (None, Some(_)) => sentences.push(format!(
+                "At {c:.1} m/s {who} covered the path and CO-MPC1 did not (within 0.1 m of its end \
+                 when its run stopped)."
+            )),
+            (None, None) => sentences.push(format!(
+                "At {c:.1} m/s neither {who} nor CO-MPC1 covered the path within the run."
+            )),
+        }
+        if let Some(p) = f.path.as_ref().filter(|p| p.completed) {
+            if p.completion_time_s > budget_s {
+                sentences.push(format!(
+                    "{who} covered it at {:.1} s, {:.2} s after the {budget_s:.2} s budget.",
+                    p.completion_time_s,
+                    p.completion_time_s - budget_s
+                ));
+            }
+        }
+        let off = f.path.as_ref().map_or(0.0, |p| p.cross_track_max_m);
+        if off > corridor_m {
+            let by = off - corridor_m;
+            let by = if by < 0.01 {
+                format!("{:.1} mm", 1e3 * by)
+            } else {
+                format!("{by:.3} m")
+            };
             sentences.push(format!(
-                "{who} covered it at {:.1} s, {:.2} s after the {budget_s:.2} s budget.",
-                p.completion_time_s,
-                p.completion_time_s - budget_s
+                "{who} left its {corridor_m} m corridor by up to {by}."
             ));
         }
-    }
-    let off = f.path.as_ref().map_or(0.0, |p| p.cross_track_max_m);
-    if off > corridor_m {
-        let by = off - corridor_m;
-        let by = if by < 0.01 {
-            format!("{:.1} mm", 1e3 * by)
-        } else {
-            format!("{by:.3} m")
-        };
-        sentences.push(format!(
-            "{who} left its {corridor_m} m corridor by up to {by}."
-        ));
-    }
-    if let (Some(b), Some(e)) = (bound.filter(|b| b.violations.is_empty()), to_end(f)) {
-        sentences.push(format!(
-            "At {c:.1} m/s {who} spends {:.1} % {} the plan's bound.",
-            100.0 * (e - b.energy_wh).abs() / b.energy_wh,
-            if e >= b.energy_wh { "above" } else { "below" }
-        ));
+        if let (Some(b), Some(e)) = (bound.filter(|b| b.violations.is_empty()), to_end(f)) {
+            sentences.push(format!(
+                "At {c:.1} m/s {who} spends {:.1} % {} the plan's bound.",
+                100.0 * (e - b.energy_wh).abs() / b.energy_wh,
+                if e >= b.energy_wh { "above" } else { "below" }
+            ));
+        }
     }
 }
 
@@ -175,19 +186,16 @@ pub fn beyond_markdown(
             g.map_or("–".to_string(), |g| g.failures.to_string()),
             bound_cell(bound, plan_note)
         );
-        run_sentences(
-            "EO-PF",
-            *c,
-            f,
+        let at = Yardstick {
+            c: *c,
             co,
             bound,
             corridor_m,
             budget_s,
-            &mut sentences,
-        );
+        };
+        at.judge("EO-PF", f, &mut sentences);
         if let Some(g) = g {
-            let who = "EO-PF guided by the plan";
-            run_sentences(who, *c, g, co, bound, corridor_m, budget_s, &mut sentences);
+            at.judge("EO-PF guided by the plan", g, &mut sentences);
         }
         if let (Some(b), Some(m)) = (bound.filter(|b| b.violations.is_empty()), co) {
             let (e, how) = match to_end(m) {

@@ -156,9 +156,21 @@ impl PathNlp {
         self.attitude_bound = (self.attitude_bound - margin).max(0.5 * self.attitude_bound);
     }
 
-    /// Where the heading row takes the path's heading (default: the Newton step).
+    /// Where the heading row takes the path's heading (default: the Newton step) while the
+    /// rows that hold σ to the projection bind; relaxed, it is the first-order point.
     pub fn set_heading_rule(&mut self, rule: HeadingPointRule) {
         self.heading_rule = rule;
+    }
+
+    /// The heading point's rule in force: with the projection rows relaxed σ need not be the
+    /// projection, and the Newton step's ℓ is only the lag's depth part (with it there a
+    /// vehicle 0.95 r inside a sharp corner got a numerical error instead of a relaxed solve);
+    /// the first-order point takes the whole lag.
+    fn heading_rule(&self) -> HeadingPointRule {
+        match self.projection_rows {
+            ProjectionRows::Both => self.heading_rule,
+            ProjectionRows::LagOnly | ProjectionRows::Neither => HeadingPointRule::FirstOrder,
+        }
     }
 
     /// Which of the rows that hold σ to the vehicle's projection bind.

@@ -82,7 +82,7 @@ impl PathNlp {
         }
         c.constraints(
             &self.geometry,
-            self.heading_rule,
+            self.heading_rule(),
             IDX,
             &z,
             g,
@@ -110,7 +110,7 @@ impl PathNlp {
         let nz = x.len() + u.len();
         CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(
             &self.geometry,
-            self.heading_rule,
+            self.heading_rule(),
             IDX,
             &m[..corridor::ROWS],
             hess,
