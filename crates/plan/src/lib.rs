@@ -148,7 +148,11 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
     }
     let coarse = stages.div_ceil(config.search.coarse_factor).max(2);
     let length = mission.geometry.length();
-    // Covering L at the speed cap, with time to speed up and to slow down.
+    // The search's lower end: L at the speed cap, with 4 s to speed up and to slow down. Not
+    // the shortest feasible duration: the corridor lets the vehicle cut the path's corners, and
+    // in a 0.9 m/s current the preset's plan at L / v_max (419.07 s) is feasible and 0.4 %
+    // cheaper than at its budget (docs/measurements/energy-optimal/duration). The preset's
+    // duration is this lower end, so its plans take the whole budget.
     let t_min = (length / config.inspection.max_ground_speed_mps + 4.0).min(budget);
 
     let cap = config.inspection.max_ground_speed_mps;
