@@ -66,6 +66,13 @@ pub struct SolverConfig {
     /// The barrier parameter a cold solve starts at (IPOPT's `mu_init`).
     #[serde(default = "default_mu_init")]
     pub mu_init: f64,
+    /// The NLP holds each thrust as f / this (N) ([`mpc::inspection::PathNlp::set_thrust_unit`]).
+    #[serde(default = "default_thrust_unit")]
+    pub thrust_unit_n: f64,
+}
+
+fn default_thrust_unit() -> f64 {
+    1.0
 }
 
 fn default_mu_init() -> f64 {
@@ -131,6 +138,13 @@ impl PlanConfig {
             return bad(
                 "solver.tol",
                 format!("must be > 0, got {}", self.solver.tol),
+            );
+        }
+        let unit = self.solver.thrust_unit_n;
+        if !(unit.is_finite() && unit > 0.0) {
+            return bad(
+                "solver.thrust_unit_n",
+                format!("must be positive, got {unit}"),
             );
         }
         if self.solver.max_iter == 0 {

@@ -104,7 +104,7 @@ pub fn mission_nlp(
 ) -> Result<PathNlp, PlanError> {
     let model =
         Model::controller(&mission.params).map_err(|e| PlanError::Vehicle(e.to_string()))?;
-    Ok(config.cost.nlp(
+    let mut nlp = config.cost.nlp(
         model,
         &PowerModel::from_params(&mission.params),
         mission.geometry.clone(),
@@ -114,7 +114,9 @@ pub fn mission_nlp(
         config.grid.substeps,
         start_state(&mission.geometry),
         mission.current_world,
-    ))
+    );
+    nlp.set_thrust_unit(config.solver.thrust_unit_n);
+    Ok(nlp)
 }
 
 /// The most stages a plan may have (≈ 50 MB of solver memory per 10 000 stages).
@@ -158,7 +160,7 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
     let cap = config.inspection.max_ground_speed_mps;
     let timing = guess::Timing::new(&mission.geometry, cap, budget);
     let start = |stages: usize| {
-        guess::kinematic(
+        let mut z = guess::kinematic(
             &mission.geometry,
             &model,
             &timing,
@@ -166,7 +168,10 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
             budget,
             config.inspection.thrust_bound_n,
             &mission.current_world,
-        )
+        );
+        z.iter_mut()
+            .for_each(|zk| solve::thrust_to_nlp_unit(zk, config.solver.thrust_unit_n));
+        z
     };
     let settings = config.settings();
     let mut fine = mission_nlp(config, mission, stages)?;

@@ -48,6 +48,7 @@ pub fn refine(
             z.extend_from_slice(&plan.thrust_at_time(t + 0.5 * h));
             z.push(((plan.sigma_at_time(t + h) - sigma) / h).max(0.0));
         }
+        solve::thrust_to_nlp_unit(&mut z, config.solver.thrust_unit_n);
         z
     });
     let power = PowerModel::from_params(&mission.params);

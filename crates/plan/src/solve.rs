@@ -7,7 +7,7 @@ use ocp::{check_kkt, Iterate, KktReport, SolveInfo, Solver, Start};
 use uuv::power::{total_power, PowerModel, JOULES_PER_WH};
 use uuv::{NU, NX};
 
-use mpc::inspection::path_nlp::{PathNlp, SIGMA};
+use mpc::inspection::path_nlp::{PathNlp, SIGMA, THRUST};
 
 /// A solve at one duration.
 #[derive(Clone, Debug)]
@@ -28,6 +28,14 @@ impl Solved {
     /// Whether the solver met its tolerance (fully or acceptably).
     pub fn converged(&self) -> bool {
         self.info.status.is_success()
+    }
+}
+
+/// Stage k's z_k with its thrusts in newtons, put into the NLP's unit
+/// ([`PathNlp::thrust_unit`]) in place.
+pub fn thrust_to_nlp_unit(z: &mut [f64], unit: f64) {
+    if z.len() >= THRUST + NU {
+        z[THRUST..THRUST + NU].iter_mut().for_each(|f| *f /= unit);
     }
 }
 
@@ -91,7 +99,7 @@ pub fn extract(nlp: &PathNlp, solver: &Solver, power: &PowerModel) -> Plan {
         plan.states.push(x[..NX].try_into().expect("12 states"));
         if k < stages {
             let u = solver.input(k);
-            let f: [f64; NU] = u[..NU].try_into().expect("6 thrusts");
+            let f: [f64; NU] = std::array::from_fn(|j| u[j] * nlp.thrust_unit());
             plan.thrust.push(f);
             plan.power_w.push(total_power(power, &f));
         }

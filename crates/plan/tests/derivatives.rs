@@ -26,7 +26,7 @@ fn mission(current: [f64; 3]) -> Mission {
 
 /// Stage points of the starting guess, moved by `offset` × a fixed pattern.
 fn points(
-    nlp: &impl OcpProblem,
+    nlp: &mpc::inspection::PathNlp,
     m: &Mission,
     stages: usize,
     offset: f64,
@@ -47,6 +47,7 @@ fn points(
     for (k, zk) in z.iter().enumerate() {
         let nx = nlp.dims(k).nx;
         let mut zk = zk.clone();
+        plan::solve::thrust_to_nlp_unit(&mut zk, nlp.thrust_unit());
         for (i, v) in zk.iter_mut().enumerate() {
             *v += offset * (((k * 31 + i * 17) % 13) as f64 / 13.0 - 0.5);
         }
@@ -57,20 +58,24 @@ fn points(
 }
 
 fn check(current: [f64; 3]) {
-    check_nlp(current, false);
+    check_nlp(current, false, 1.0);
 }
 
 /// As [`check`], the horizon open-ended with the corridor from stage 3 (the speed row alone
 /// at stages 1 and 2), a progress schedule to follow, the time budget's penalty and the
 /// first-order heading point (the path follower's problem).
-fn check_nlp(current: [f64; 3], follower: bool) {
+/// `thrust_unit`: the NLP's thrusts are f / this (N).
+fn check_nlp(current: [f64; 3], follower: bool, thrust_unit: f64) {
     // In joules: the energy's gradient then sets each block's scale, against which the
     // differences' truncation error (the path's curvature makes the regularisation strongly
     // cubic in σ) is small.
     let config = PlanConfig::with_overrides(
         plan::config::PLAN_TOML,
         "plan.toml",
-        &["cost.objective_scale=1".into()],
+        &[
+            "cost.objective_scale=1".into(),
+            format!("solver.thrust_unit_n={thrust_unit}"),
+        ],
     )
     .unwrap();
     let m = mission(current);
@@ -148,5 +153,10 @@ fn derivatives_match_finite_differences_in_a_current() {
 
 #[test]
 fn the_followers_open_horizon_guidance_and_deadline_match_finite_differences() {
-    check_nlp([0.0; 3], true);
+    check_nlp([0.0; 3], true, 1.0);
+}
+
+#[test]
+fn derivatives_match_finite_differences_with_the_thrusts_in_hundreds_of_newtons() {
+    check_nlp([0.3, 0.4, 0.0], false, 100.0);
 }

@@ -128,6 +128,27 @@ fn holding_buoyancy_the_plan_cruises_at_the_cap_and_ends_early() {
 }
 
 #[test]
+fn the_thrusts_unit_in_the_nlp_does_not_move_the_optimum() {
+    // 270 N of buoyancy, so that every thruster works; the thrusts held in hundreds of
+    // newtons scale the NLP's variables, not its problem.
+    let newtons = solved(&config(), &mission(270.0));
+    let hundreds = PlanConfig::with_overrides(
+        plan::config::PLAN_TOML,
+        "plan.toml",
+        &["grid.stage_s=0.5".into(), "solver.thrust_unit_n=100".into()],
+    )
+    .unwrap();
+    let scaled = solved(&hundreds, &mission(270.0));
+    let (a, b) = (newtons.solved.energy_wh, scaled.solved.energy_wh);
+    assert!((a - b).abs() < 1e-6 * a, "{a} Wh against {b} Wh");
+    assert!((newtons.solved.duration_s - scaled.solved.duration_s).abs() < 1e-6);
+    let f = |o: &PlanOutcome| o.solved.plan.thrust[o.solved.plan.thrust.len() / 2];
+    for (x, y) in f(&newtons).iter().zip(f(&scaled)) {
+        assert!((x - y).abs() < 1e-3, "{:?} N against {:?} N", f(&newtons), f(&scaled));
+    }
+}
+
+#[test]
 fn a_finer_grid_moves_the_energy_by_less_than_one_percent() {
     let config = config();
     let mission = mission(270.0);
@@ -148,6 +169,7 @@ fn bad_limits_are_named() {
         ("cost.objective_scale=0", "cost.objective_scale"),
         ("grid.stage_s=nan", "grid.stage_s"),
         ("solver.hessian=\"newton\"", "solver.hessian"),
+        ("solver.thrust_unit_n=0", "solver.thrust_unit_n"),
     ] {
         let e = PlanConfig::with_overrides(plan::config::PLAN_TOML, "plan.toml", &[set.into()])
             .expect_err(set)

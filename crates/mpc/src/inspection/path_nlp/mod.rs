@@ -97,6 +97,9 @@ pub struct PathNlp {
     projection_rows: ProjectionRows,
     /// Where the heading row takes the path's heading.
     heading_rule: HeadingPointRule,
+    /// The thrust variables are f / this (N): 1 for EO-PF, whose horizon reads and writes
+    /// thrusts in newtons; the planner's may be larger ([`PathNlp::set_thrust_unit`]).
+    thrust_unit: f64,
 }
 
 impl PathNlp {
@@ -138,6 +141,7 @@ impl PathNlp {
             guidance: None,
             deadline: None,
             disturbance_thrust: None,
+            thrust_unit: 1.0,
             heading_band,
             attitude_bound,
             projection_rows: ProjectionRows::Both,
@@ -263,11 +267,23 @@ impl PathNlp {
 
     /// ζ and the thrust the model integrates: f plus the disturbance's equivalent.
     fn zeta_model_thrust(&self, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
-        let (zeta, f) = Self::zeta_f(x, u);
+        let (zeta, f) = self.zeta_f(x, u);
         (
             zeta,
             crate::sea::with_disturbance(&f, self.disturbance_thrust.as_ref()),
         )
+    }
+
+    /// Hold the thrusts as f / `unit` (N) in the stage vectors: the solver's regularisation and
+    /// steps then see them in units near their size (the energy's curvature in f is tiny in
+    /// newtons). Every thrust read from or written to the solver's point is in this unit.
+    pub fn set_thrust_unit(&mut self, unit: f64) {
+        self.thrust_unit = unit;
+    }
+
+    /// The thrusts' unit in the stage vectors (N).
+    pub fn thrust_unit(&self) -> f64 {
+        self.thrust_unit
     }
 
     /// The estimated disturbance's equivalent thrust (N), added to f in the dynamics only
@@ -276,9 +292,9 @@ impl PathNlp {
         self.disturbance_thrust = f;
     }
 
-    fn zeta_f(x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
+    fn zeta_f(&self, x: &[f64], u: &[f64]) -> ([f64; NX], [f64; NU]) {
         let zeta: [f64; NX] = x[..NX].try_into().expect("12 states");
-        let f: [f64; NU] = u[..NU].try_into().expect("6 thrusts");
+        let f: [f64; NU] = std::array::from_fn(|j| u[j] * self.thrust_unit);
         (zeta, f)
     }
 
@@ -302,7 +318,7 @@ impl PathNlp {
         }
         for c in 0..NU {
             for r in 0..NX {
-                jac[(THRUST + c) * rows + r] = ij.b[(r, c)];
+                jac[(THRUST + c) * rows + r] = ij.b[(r, c)] * self.thrust_unit;
             }
         }
         jac[SIGMA * rows + SIGMA] = 1.0;

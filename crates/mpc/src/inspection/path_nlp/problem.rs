@@ -53,8 +53,8 @@ impl OcpProblem for PathNlp {
         }
         if !self.terminal(k) {
             for j in 0..NU {
-                lower[THRUST + j] = -self.limits.thrust_bound_n;
-                upper[THRUST + j] = self.limits.thrust_bound_n;
+                lower[THRUST + j] = -self.limits.thrust_bound_n / self.thrust_unit;
+                upper[THRUST + j] = self.limits.thrust_bound_n / self.thrust_unit;
             }
             lower[PROGRESS_RATE] = 0.0;
             upper[PROGRESS_RATE] = self.max_progress_rate;
@@ -108,7 +108,7 @@ impl OcpProblem for PathNlp {
             &self.current,
         );
         self.write_jacobian(&ij, next, jac);
-        add_interval_hessian(&h, hess);
+        add_interval_hessian(&h, hess, self.thrust_unit);
         self.progress(k, x, u, next)?;
         Ok(true)
     }
@@ -132,7 +132,7 @@ impl OcpProblem for PathNlp {
             &lambda,
             &self.current,
         );
-        add_interval_hessian(&h, hess);
+        add_interval_hessian(&h, hess, self.thrust_unit);
         Ok(true)
     }
 
@@ -174,10 +174,10 @@ impl OcpProblem for PathNlp {
         }
         if !self.terminal(k) {
             for j in 0..NU {
-                let (p, dp, _) = self.power.eval(z[THRUST + j]);
+                let (p, dp, _) = self.power.eval(z[THRUST + j] * self.thrust_unit);
                 value += self.w() * p;
                 if let Some(g) = grad.as_deref_mut() {
-                    g[THRUST + j] += self.w() * dp;
+                    g[THRUST + j] += self.w() * dp * self.thrust_unit;
                 }
             }
         }
@@ -220,8 +220,9 @@ impl OcpProblem for PathNlp {
         }
         if !self.terminal(k) {
             for j in 0..NU {
-                let (_, _, d2) = self.power.eval(z[THRUST + j]);
-                hess[at(THRUST + j, THRUST + j)] += self.w() * d2;
+                let (_, _, d2) = self.power.eval(z[THRUST + j] * self.thrust_unit);
+                let unit2 = self.thrust_unit * self.thrust_unit;
+                hess[at(THRUST + j, THRUST + j)] += self.w() * d2 * unit2;
             }
         }
         Ok(())
@@ -252,13 +253,15 @@ impl OcpProblem for PathNlp {
     }
 }
 
-/// Add the interval's 18×18 ∇²(λᵀF) (order (ζ, f)) to a stage's nz × nz block.
-fn add_interval_hessian(h: &uuv::IntervalHessian, hess: &mut [f64]) {
+/// Add the interval's 18×18 ∇²(λᵀF) (order (ζ, f), f in newtons) to a stage's nz × nz block,
+/// whose thrusts are f / `unit`.
+fn add_interval_hessian(h: &uuv::IntervalHessian, hess: &mut [f64], unit: f64) {
     let nz = STATES + INPUTS;
     let map = |i: usize| if i < NX { i } else { THRUST + i - NX };
+    let scale = |i: usize| if i < NX { 1.0 } else { unit };
     for j in 0..NX + NU {
         for i in 0..NX + NU {
-            let v = h[(i, j)];
+            let v = h[(i, j)] * scale(i) * scale(j);
             if v != 0.0 {
                 hess[map(j) * nz + map(i)] += v;
             }
