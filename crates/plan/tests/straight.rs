@@ -144,7 +144,12 @@ fn the_thrusts_unit_in_the_nlp_does_not_move_the_optimum() {
     assert!((newtons.solved.duration_s - scaled.solved.duration_s).abs() < 1e-6);
     let f = |o: &PlanOutcome| o.solved.plan.thrust[o.solved.plan.thrust.len() / 2];
     for (x, y) in f(&newtons).iter().zip(f(&scaled)) {
-        assert!((x - y).abs() < 1e-3, "{:?} N against {:?} N", f(&newtons), f(&scaled));
+        assert!(
+            (x - y).abs() < 1e-3,
+            "{:?} N against {:?} N",
+            f(&newtons),
+            f(&scaled)
+        );
     }
 }
 

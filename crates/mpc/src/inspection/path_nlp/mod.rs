@@ -359,4 +359,10 @@ impl PathNlp {
         let (g, d) = (self.guidance.as_ref(), self.deadline.as_ref());
         super::progress::terms(g, d, k, sigma, self.w())
     }
+
+    /// The guidance's pull on stage k's position p (depth and across the path): value,
+    /// gradient and Hessian in p, times the stage's weight; none without a plan.
+    fn position_pull(&self, k: usize, p: &[f64]) -> Option<(f64, [f64; 3], [[f64; 3]; 3])> {
+        super::progress::position_terms(self.guidance.as_ref(), k, p, self.w())
+    }
 }

@@ -165,7 +165,7 @@ impl OcpProblem for PathNlp {
         if let Some(g) = grad.as_deref_mut() {
             g[SIGMA] += d1;
         }
-        let pull = crate::inspection::progress::position_terms(self.guidance.as_ref(), k, &z[..3], self.w());
+        let pull = self.position_pull(k, &z[..3]);
         if let Some((v, d1, _)) = pull {
             value += v;
             if let Some(g) = grad.as_deref_mut() {
@@ -212,7 +212,7 @@ impl OcpProblem for PathNlp {
             }
         }
         hess[at(SIGMA, SIGMA)] += self.progress_terms(k, z[SIGMA]).2;
-        let pull = crate::inspection::progress::position_terms(self.guidance.as_ref(), k, &z[..3], self.w());
+        let pull = self.position_pull(k, &z[..3]);
         if let Some((_, _, d2)) = pull {
             for (a, row) in d2.iter().enumerate() {
                 (0..3).for_each(|b| hess[at(a, b)] += row[b]);
