@@ -72,7 +72,7 @@ pub struct SolverConfig {
 }
 
 fn default_thrust_unit() -> f64 {
-    1.0
+    100.0
 }
 
 fn default_mu_init() -> f64 {

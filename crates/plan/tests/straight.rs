@@ -131,14 +131,19 @@ fn holding_buoyancy_the_plan_cruises_at_the_cap_and_ends_early() {
 fn the_thrusts_unit_in_the_nlp_does_not_move_the_optimum() {
     // 270 N of buoyancy, so that every thruster works; the thrusts held in hundreds of
     // newtons scale the NLP's variables, not its problem.
-    let newtons = solved(&config(), &mission(270.0));
-    let hundreds = PlanConfig::with_overrides(
-        plan::config::PLAN_TOML,
-        "plan.toml",
-        &["grid.stage_s=0.5".into(), "solver.thrust_unit_n=100".into()],
-    )
-    .unwrap();
-    let scaled = solved(&hundreds, &mission(270.0));
+    let in_unit = |unit: &str| {
+        PlanConfig::with_overrides(
+            plan::config::PLAN_TOML,
+            "plan.toml",
+            &[
+                "grid.stage_s=0.5".into(),
+                format!("solver.thrust_unit_n={unit}"),
+            ],
+        )
+        .unwrap()
+    };
+    let newtons = solved(&in_unit("1"), &mission(270.0));
+    let scaled = solved(&in_unit("100"), &mission(270.0));
     let (a, b) = (newtons.solved.energy_wh, scaled.solved.energy_wh);
     assert!((a - b).abs() < 1e-6 * a, "{a} Wh against {b} Wh");
     assert!((newtons.solved.duration_s - scaled.solved.duration_s).abs() < 1e-6);
