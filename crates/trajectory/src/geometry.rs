@@ -156,11 +156,24 @@ impl std::fmt::Display for GeometryError {
 
 impl std::error::Error for GeometryError {}
 
+/// A C² stand-in for P″ at one σ ([`PathGeometry::bend`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bend {
+    /// P̃″(σ) (1/m): equal to P″ at the knots.
+    pub value: [f64; 3],
+    /// dP̃″/dσ (1/m², continuous, unlike P‴).
+    pub rate: [f64; 3],
+    /// d²P̃″/dσ² (1/m³).
+    pub accel: [f64; 3],
+}
+
 /// P(σ) and ψ(σ) for σ ∈ [0, L].
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathGeometry {
     length: f64,
     channels: [UniformSpline; 4],
+    /// Natural cubic splines through P″'s values at the knots (x, y, z).
+    bends: [UniformSpline; 3],
 }
 
 impl PathGeometry {
@@ -223,15 +236,12 @@ impl PathGeometry {
             }
             values[3].push(yaws[a] + w * (yaws[b] - yaws[a]));
         }
-        let [x, y, z, yaw] = values;
+        let [x, y, z, yaw] = values.map(|v| UniformSpline::natural(v, h));
+        let bends = [&x, &y, &z].map(|c| UniformSpline::natural(c.m.clone(), h));
         Ok(PathGeometry {
             length: total,
-            channels: [
-                UniformSpline::natural(x, h),
-                UniformSpline::natural(y, h),
-                UniformSpline::natural(z, h),
-                UniformSpline::natural(yaw, h),
-            ],
+            channels: [x, y, z, yaw],
+            bends,
         })
     }
 
@@ -270,6 +280,21 @@ impl PathGeometry {
             yaw: yaw[0],
             yaw_rate: yaw[1],
             yaw_curvature: yaw[2],
+        }
+    }
+
+    /// P̃″(σ): the natural cubic spline through P″'s values at the knots, and its first two
+    /// derivatives. P″ of a cubic spline is piecewise linear, so its derivative P‴ jumps at
+    /// every knot, and a constraint whose value holds P″ has a Jacobian that jumps there: a
+    /// Newton step from one side of a knot lands on the other and back (an interior-point
+    /// solve of the plan cycled so, σ on a knot to 1e-5 m). Rows that need a curvature in their
+    /// value take this one instead. Beyond [0, L] continued linearly, as P is.
+    pub fn bend(&self, sigma: f64) -> Bend {
+        let [x, y, z] = self.bends.each_ref().map(|c| c.eval(sigma));
+        Bend {
+            value: [x[0], y[0], z[0]],
+            rate: [x[1], y[1], z[1]],
+            accel: [x[2], y[2], z[2]],
         }
     }
 

@@ -29,7 +29,7 @@ pub mod waypoint;
 pub mod waypoint_file;
 
 pub use error::{PatternError, SiteError, TrajectoryError, WaypointError, WaypointProblem};
-pub use geometry::{GeometryError, PathGeometry, PathSample};
+pub use geometry::{Bend, GeometryError, PathGeometry, PathSample};
 pub use options::{TimeLaw, TrajectoryOptions};
 pub use path::{Path, PathPoint};
 pub use presets::{preset, Preset, PresetError, PRESETS};

@@ -29,6 +29,46 @@ fn the_third_derivative_is_the_curvature_s_rate() {
 }
 
 #[test]
+fn the_bend_is_the_curvature_at_the_knots_and_smooth_across_them() {
+    let g = preset();
+    let h = g.length() / (g.length() / trajectory::geometry::KNOT_SPACING_M).round();
+    let d = 1e-6;
+    let (mut at_knots, mut rate_fd, mut accel_fd) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut rate_jump, mut jerk_jump) = (0.0f64, 0.0f64);
+    for k in 1..(g.length() / h) as usize {
+        let s = k as f64 * h;
+        let b = g.bend(s);
+        let c = g.at(s).curvature;
+        // one-sided values 1 nm either side of the knot
+        let (lo, hi) = (g.bend(s - 1e-9), g.bend(s + 1e-9));
+        let (jl, jr) = (g.at(s - 1e-9).jerk, g.at(s + 1e-9).jerk);
+        for i in 0..3 {
+            at_knots = at_knots.max((b.value[i] - c[i]).abs());
+            rate_jump = rate_jump.max((hi.rate[i] - lo.rate[i]).abs());
+            jerk_jump = jerk_jump.max((jr[i] - jl[i]).abs());
+        }
+        // between the knots, the derivatives against central differences
+        let m = s + 0.37 * h;
+        let (lo, hi, b) = (g.bend(m - d), g.bend(m + d), g.bend(m));
+        for i in 0..3 {
+            let fd1 = (hi.value[i] - lo.value[i]) / (2.0 * d);
+            let fd2 = (hi.rate[i] - lo.rate[i]) / (2.0 * d);
+            rate_fd = rate_fd.max((fd1 - b.rate[i]).abs() / (1.0 + b.rate[i].abs()));
+            accel_fd = accel_fd.max((fd2 - b.accel[i]).abs() / (1.0 + b.accel[i].abs()));
+        }
+    }
+    assert!(at_knots < 1e-9, "bend ≠ P″ at a knot by {at_knots}");
+    assert!(rate_fd < 1e-5 && accel_fd < 1e-5, "{rate_fd} {accel_fd}");
+    // P‴ jumps at the preset's corners; the bend's rate does not (it moves by 2 nm times the
+    // bend's second derivative, ≲ 1e4 m⁻³ at the sharpest corners)
+    assert!(jerk_jump > 1.0, "P‴ jumps by {jerk_jump} at most");
+    assert!(
+        rate_jump < 1e-4 * jerk_jump,
+        "the bend's rate jumps by {rate_jump} (P‴ by {jerk_jump})"
+    );
+}
+
+#[test]
 fn the_largest_heading_rate_bounds_a_dense_scan() {
     let g = preset();
     let n = 200_000;

@@ -7,8 +7,12 @@
 //!
 //! - the horizontal lag (p − P(σ))_h·P′_h(σ) within ±[`LAG_TOLERANCE_M`] (the first-order
 //!   condition of the horizontal distance), and
-//! - (p − P(σ))_h·P″_h(σ) ≤ [`MAX_INSIDE`] (its second-order condition with a margin, on a
+//! - (p − P(σ))_h·P̃″_h(σ) ≤ [`MAX_INSIDE`] (its second-order condition with a margin, on a
 //!   level path ½ d²‖(p − P)_h‖²/dσ² = 1 − (p − P)_h·P″_h ≥ 1 − MAX_INSIDE: a strict minimum).
+//!   P̃″ is [`PathGeometry::bend`], P″'s C² interpolation between the knots: with P″ itself,
+//!   whose derivative jumps at every knot, the row's Jacobian jumped there, and the plan's
+//!   solves cycled with σ on a knot (docs/measurements/energy-optimal/bend). The heading
+//!   point's denominator takes it too.
 //!   Without it a vehicle may cut a corner whose radius r is below the corridor's width by
 //!   more than r, where its projection jumps around the corner and σ, which cannot jump, is
 //!   left at a point of zero lag that is no projection.
@@ -27,7 +31,7 @@
 //! vehicle: at the preset's 0.26 m corners the plan turned on the spot while σ swept the
 //! corner, 57° off the path's heading at its projection.
 
-use trajectory::{PathGeometry, PathSample};
+use trajectory::{Bend, PathGeometry, PathSample};
 
 /// Rows of the corridor constraints, in this order.
 pub const ROWS: usize = 5;
@@ -39,7 +43,7 @@ pub const SPEED: usize = 1;
 pub const HEADING: usize = 2;
 /// Row of the horizontal lag (p − P(σ))_h·P′_h(σ).
 pub const LAG: usize = 3;
-/// Row of (p − P(σ))_h·P″_h(σ).
+/// Row of (p − P(σ))_h·P̃″_h(σ) ([`PathGeometry::bend`]).
 pub const INSIDE: usize = 4;
 
 /// How far σ may be from the vehicle's projection along the path (m): at the preset's sharpest
@@ -94,6 +98,8 @@ pub struct CorridorPoint {
     pub path: PathSample,
     /// p − P(σ).
     pub offset: [f64; 3],
+    /// P̃″ at σ, the C² stand-in for P″ in the rows' values.
+    pub bend: Bend,
 }
 
 impl CorridorPoint {
@@ -106,14 +112,16 @@ impl CorridorPoint {
             sigma,
             path,
             offset,
+            bend: geometry.bend(sigma),
         }
     }
 
     /// The heading row's path point s(p, σ) by `rule`, with its gradient and Hessian over
     /// (p, σ). [`HeadingPointRule::Newton`]: s = σ + ℓ/D̃(D), one Newton step from σ towards
     /// the 3-D projection, with ℓ = (p − P(σ))_z P′_z(σ) the depth part of the lag (the
-    /// horizontal part is the lag row's, zero within 1 mm) and D = P′·P′ − (p − P)·P″ (the
-    /// lag's −∂/∂σ), kept from below by [`newton_denominator`] (at the V of the slopes the 3-D
+    /// horizontal part is the lag row's, zero within 1 mm) and D = P′·P′ − (p − P)·P̃″ (the
+    /// lag's −∂/∂σ, with the bend for P″ so that ∇D is continuous), kept from below by
+    /// [`newton_denominator`] (at the V of the slopes the 3-D
     /// projection jumps and D < 0; the path's heading is constant there); on a level path s = σ.
     /// [`HeadingPointRule::FirstOrder`]: s = σ + (p − P(σ))·P′(σ) (D̃ = 1), which where a turn
     /// ends a slope (D ≈ 0.7) falls short by a third of the step: 3° of the path's heading at
@@ -137,19 +145,21 @@ impl CorridorPoint {
         let (l_s, l_ss) = lag_sigma_derivatives(&ev, &tv, &cv, &jv);
         let l1 = [tv[0], tv[1], tv[2], l_s];
         let mut l2 = [[0.0; 4]; 4];
-        let d_s = 3.0 * dot(t, c) - dot(e, j);
-        let d1 = [-c[0], -c[1], -c[2], d_s];
+        let (b, b1, b2) = (&self.bend.value, &self.bend.rate, &self.bend.accel);
+        // D = P′·P′ − e·P̃″: ∂σ = 2 P′·P″ + P′·P̃″ − e·P̃″′
+        let d_s = 2.0 * dot(t, c) + dot(t, b) - dot(e, b1);
+        let d1 = [-b[0], -b[1], -b[2], d_s];
         let mut d2 = [[0.0; 4]; 4];
         for i in 0..3 {
             l2[i][3] = cv[i];
             l2[3][i] = cv[i];
-            d2[i][3] = -j[i];
-            d2[3][i] = -j[i];
+            d2[i][3] = -b1[i];
+            d2[3][i] = -b1[i];
         }
         l2[3][3] = l_ss;
-        d2[3][3] = 3.0 * dot(c, c) + 4.0 * dot(t, j);
+        d2[3][3] = 2.0 * dot(c, c) + 2.0 * dot(t, j) + dot(c, b) + 2.0 * dot(t, b1) - dot(e, b2);
         let (q, q1, q2) = match rule {
-            HeadingPointRule::Newton => newton_denominator(dot(t, t) - dot(e, c)),
+            HeadingPointRule::Newton => newton_denominator(dot(t, t) - dot(e, b)),
             HeadingPointRule::FirstOrder => (1.0, 0.0, 0.0),
         };
         // D̃ over w by the chain rule
@@ -206,13 +216,22 @@ impl CorridorPoint {
 
     /// The horizontal parts of p − P, P′, P″ and P‴.
     fn horizontal(&self) -> [[f64; 3]; 4] {
-        let h = |v: &[f64; 3]| [v[0], v[1], 0.0];
         let path = &self.path;
         [
-            h(&self.offset),
-            h(&path.tangent),
-            h(&path.curvature),
-            h(&path.jerk),
+            horizontal(&self.offset),
+            horizontal(&path.tangent),
+            horizontal(&path.curvature),
+            horizontal(&path.jerk),
+        ]
+    }
+
+    /// The horizontal parts of P̃″ and its first two derivatives.
+    fn horizontal_bend(&self) -> [[f64; 3]; 3] {
+        let b = &self.bend;
+        [
+            horizontal(&b.value),
+            horizontal(&b.rate),
+            horizontal(&b.accel),
         ]
     }
 
@@ -234,8 +253,9 @@ impl CorridorPoint {
         let heading = geometry.at(point.s);
         g[HEADING] = z[idx.zeta + 5] - heading.yaw;
         let [eh, th, ch, jh] = self.horizontal();
+        let [bh, b1h, _] = self.horizontal_bend();
         g[LAG] = dot(&eh, &th);
-        g[INSIDE] = dot(&eh, &ch);
+        g[INSIDE] = dot(&eh, &bh);
         if let Some((jac, rows)) = jac {
             let (e, t) = (&self.offset, &self.path.tangent);
             let at = |row: usize, col: usize| col * rows + row;
@@ -245,13 +265,13 @@ impl CorridorPoint {
                 jac[at(SPEED, idx.zeta + 6 + i)] = dv[i];
                 jac[at(HEADING, idx.zeta + i)] = -yaw_rate * point.grad[i];
                 jac[at(LAG, idx.zeta + i)] = th[i];
-                jac[at(INSIDE, idx.zeta + i)] = ch[i];
+                jac[at(INSIDE, idx.zeta + i)] = bh[i];
             }
             jac[at(DISTANCE, idx.sigma)] = -2.0 * dot(e, t);
             jac[at(HEADING, idx.zeta + 5)] = 1.0;
             jac[at(HEADING, idx.sigma)] = -yaw_rate * point.grad[3];
             jac[at(LAG, idx.sigma)] = lag_sigma_derivatives(&eh, &th, &ch, &jh).0;
-            jac[at(INSIDE, idx.sigma)] = -dot(&th, &ch) + dot(&eh, &jh);
+            jac[at(INSIDE, idx.sigma)] = -dot(&th, &bh) + dot(&eh, &b1h);
         }
     }
 
@@ -289,16 +309,17 @@ impl CorridorPoint {
             }
         }
         // horizontal lag e_h·P′_h: pσ = P″_h, σσ = −3 P′_h·P″_h + e_h·P‴_h (P⁗ = 0 on a cubic
-        // spline); e_h·P″_h: pσ = P‴_h, σσ = −‖P″_h‖² − 2 P′_h·P‴_h
+        // spline); e_h·P̃″_h: pσ = P̃″′_h, σσ = −P″_h·P̃″_h − 2 P′_h·P̃″′_h + e_h·P̃″″_h
         let [eh, th, ch, jh] = self.horizontal();
+        let [bh, b1h, b2h] = self.horizontal_bend();
         for i in 0..3 {
             let p = idx.zeta + i;
-            let cross = m[LAG] * ch[i] + m[INSIDE] * jh[i];
+            let cross = m[LAG] * ch[i] + m[INSIDE] * b1h[i];
             hess[at(p, s)] += cross;
             hess[at(s, p)] += cross;
         }
         hess[at(s, s)] += m[LAG] * lag_sigma_derivatives(&eh, &th, &ch, &jh).1;
-        hess[at(s, s)] -= m[INSIDE] * (dot(&ch, &ch) + 2.0 * dot(&th, &jh));
+        hess[at(s, s)] -= m[INSIDE] * (dot(&ch, &bh) + 2.0 * dot(&th, &b1h) - dot(&eh, &b2h));
     }
 }
 
@@ -334,6 +355,11 @@ fn newton_denominator(d: f64) -> (f64, f64, f64) {
         0.5 * (1.0 + x / r),
         0.5 * DENOMINATOR_SMOOTHING * DENOMINATOR_SMOOTHING / (r * r * r),
     )
+}
+
+/// The x, y parts of a vector (z zeroed).
+fn horizontal(v: &[f64; 3]) -> [f64; 3] {
+    [v[0], v[1], 0.0]
 }
 
 /// d/dσ and d²/dσ² of e·P′ with e = p − P(σ), from e, P′, P″, P‴ (all three components, or
