@@ -45,6 +45,15 @@ pub struct SearchConfig {
     pub coarse_factor: usize,
     /// It stops when the bracket of T is this narrow (s).
     pub time_tolerance_s: f64,
+    /// Its lower end T_min is this fraction of the path's length at the speed cap: below
+    /// L / v_max, since the corridor lets the vehicle cut the path's corners.
+    pub shortest_fraction: f64,
+    /// A duration below the budget is looked for only if E 0.5 s inside the budget is lower
+    /// by more than this fraction.
+    pub min_gain: f64,
+    /// Iteration limit of the search's warm-started solves (its first, cold one has the
+    /// solver's): a duration whose solve stops here counts as infeasible.
+    pub max_iter: usize,
 }
 
 /// Solver options.
@@ -127,6 +136,20 @@ impl PlanConfig {
                 "search.coarse_factor",
                 format!("must be 1 to 20, got {}", self.search.coarse_factor),
             );
+        }
+        let fraction = self.search.shortest_fraction;
+        if !(fraction.is_finite() && fraction > 0.0 && fraction <= 1.0) {
+            return bad(
+                "search.shortest_fraction",
+                format!("must be in (0, 1], got {fraction}"),
+            );
+        }
+        let gain = self.search.min_gain;
+        if !(gain.is_finite() && (0.0..1.0).contains(&gain)) {
+            return bad("search.min_gain", format!("must be in [0, 1), got {gain}"));
+        }
+        if self.search.max_iter == 0 {
+            return bad("search.max_iter", "must be at least 1".into());
         }
         if !(self.search.time_tolerance_s.is_finite() && self.search.time_tolerance_s > 0.0) {
             return bad(

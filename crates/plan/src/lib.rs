@@ -150,12 +150,12 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
     }
     let coarse = stages.div_ceil(config.search.coarse_factor).max(2);
     let length = mission.geometry.length();
-    // The search's lower end: L at the speed cap, with 4 s to speed up and to slow down. Not
-    // the shortest feasible duration: the corridor lets the vehicle cut the path's corners, and
-    // in a 0.9 m/s current the preset's plan at L / v_max (419.07 s) is feasible and 0.4 %
-    // cheaper than at its budget (docs/measurements/energy-optimal/duration). The preset's
-    // duration is this lower end, so its plans take the whole budget.
-    let t_min = (length / config.inspection.max_ground_speed_mps + 4.0).min(budget);
+    // The search's lower end: a fraction of L at the speed cap, since the corridor lets the
+    // vehicle cut the path's corners (in a 0.9 m/s current the preset's cheapest plan is
+    // ≈ 408 s long, against L / v_max = 419.07 s; docs/measurements/energy-optimal/duration).
+    // Durations below the shortest feasible one are cut off by the search's bisection.
+    let t_min = (config.search.shortest_fraction * length / config.inspection.max_ground_speed_mps)
+        .min(budget);
 
     let cap = config.inspection.max_ground_speed_mps;
     let timing = guess::Timing::new(&mission.geometry, cap, budget);
@@ -185,8 +185,13 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
             Solver::new(&nlp, settings).map_err(|e| PlanError::Setup(e.to_string()))?;
         let start = start(coarse);
         solve::set_primal(&mut solver, coarse, |k| start[k].clone());
-        let mut search = search::Search::new(&mut nlp, &mut solver, power);
-        let best = search.minimise(t_min, budget, config.search.time_tolerance_s);
+        let mut search = search::Search::new(&mut nlp, &mut solver, power, config.search.max_iter);
+        let best = search.minimise(
+            t_min,
+            budget,
+            config.search.time_tolerance_s,
+            config.search.min_gain,
+        );
         let samples = search.samples();
         search.restore(best);
         drop(search);

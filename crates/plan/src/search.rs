@@ -2,9 +2,11 @@
 //! [T_min, T_budget] (hovering costs power every second, drag grows faster than linearly with
 //! the speed), so a golden-section search finds its minimiser. Each E(T) is a full solve of
 //! the NLP, warm-started from the solved duration nearest to it. A minimiser at an end of the
-//! interval is recognised first, from E at the end and a little inside it.
+//! interval is recognised first, from E at the end and a little inside it: the budget's end
+//! first (in still water the longest plan is the cheapest, and two solves say so), then the
+//! short end, whose infeasible durations are cut off by bisection.
 
-use ocp::{Iterate, Solver, Start};
+use ocp::{Iterate, Settings, Solver, Start};
 use uuv::power::PowerModel;
 
 use crate::solve::{solve, Solved};
@@ -26,16 +28,26 @@ pub struct Search<'a> {
     nlp: &'a mut PathNlp,
     solver: &'a mut Solver,
     power: PowerModel,
+    /// The iteration limit of warm-started solves.
+    warm_max_iter: usize,
     solved: Vec<(f64, Iterate, Solved)>,
 }
 
 impl<'a> Search<'a> {
-    /// A search on `nlp` with `solver`, whose point is the starting point of the first solve.
-    pub fn new(nlp: &'a mut PathNlp, solver: &'a mut Solver, power: PowerModel) -> Self {
+    /// A search on `nlp` with `solver`, whose point is the starting point of the first solve
+    /// (with the solver's iteration limit; every later one, warm-started, stops at
+    /// `warm_max_iter`).
+    pub fn new(
+        nlp: &'a mut PathNlp,
+        solver: &'a mut Solver,
+        power: PowerModel,
+        warm_max_iter: usize,
+    ) -> Self {
         Search {
             nlp,
             solver,
             power,
+            warm_max_iter,
             solved: Vec::new(),
         }
     }
@@ -61,23 +73,59 @@ impl<'a> Search<'a> {
             }
             None => Start::Cold,
         };
+        let settings = self.solver.settings().clone();
+        let limited = start != Start::Cold && settings.max_iter > self.warm_max_iter;
+        if limited {
+            let warm = Settings {
+                max_iter: self.warm_max_iter,
+                ..settings.clone()
+            };
+            self.solver
+                .set_settings(warm)
+                .expect("a lower iteration limit of valid settings is valid");
+        }
         let solved = solve(self.nlp, self.solver, duration, start, &self.power);
+        if limited {
+            self.solver
+                .set_settings(settings)
+                .expect("the solver's own settings are valid");
+        }
         let e = energy_of(&solved);
         let point = self.solver.iterate().clone();
         self.solved.push((duration, point, solved));
         e
     }
 
-    /// The minimiser of E on [lo, hi] to within `tolerance` s. Where the low end is infeasible
-    /// (E infinite) the shortest feasible duration is found first by bisection.
-    pub fn minimise(&mut self, lo: f64, hi: f64, tolerance: f64) -> f64 {
+    /// The minimiser of E on [lo, hi] to within `tolerance` s. The budget's end `hi` is kept
+    /// unless E a little inside it is lower by more than the fraction `min_gain` (E(T) of
+    /// neighbouring durations differs by ≈ 1e-5 between local optima where it is flat). Below
+    /// it, infeasible durations (E infinite) are cut off by bisection, then a golden-section
+    /// search; the answer is the cheapest duration solved, since E(T) on the solver's local
+    /// optima is not exactly unimodal.
+    pub fn minimise(&mut self, lo: f64, hi: f64, tolerance: f64, min_gain: f64) -> f64 {
         if hi - lo <= tolerance {
             self.energy(hi);
             return hi;
         }
-        if !self.energy(hi).is_finite() {
+        let at_hi = self.energy(hi);
+        if !at_hi.is_finite() {
             return hi;
         }
+        let hi_inside = hi - tolerance.min((hi - lo) / 4.0);
+        if self.energy(hi_inside) >= at_hi * (1.0 - min_gain) {
+            return hi;
+        }
+        self.below(lo, hi_inside, tolerance);
+        self.solved
+            .iter()
+            .filter(|(_, _, s)| s.converged())
+            .min_by(|a, b| energy_of(&a.2).total_cmp(&energy_of(&b.2)))
+            .map_or(hi, |(t, _, _)| *t)
+    }
+
+    /// E on [lo, hi], E(hi) finite: bisection for the shortest feasible duration, the low
+    /// end's own test, then golden sections down to `tolerance` s.
+    fn below(&mut self, lo: f64, hi: f64, tolerance: f64) {
         let mut lo = lo;
         if !self.energy(lo).is_finite() {
             let (mut bad, mut good) = (lo, hi);
@@ -92,21 +140,14 @@ impl<'a> Search<'a> {
             lo = good;
         }
         if hi - lo <= tolerance {
-            return if self.energy(hi) <= self.energy(lo) {
-                hi
-            } else {
-                lo
-            };
+            return;
         }
         let delta = tolerance.min((hi - lo) / 4.0);
         if self.energy(lo) <= self.energy(lo + delta) {
-            return lo;
-        }
-        if self.energy(hi) <= self.energy(hi - delta) {
-            return hi;
+            return;
         }
         let g = 0.5 * (5f64.sqrt() - 1.0);
-        let (mut a, mut b) = (lo + delta, hi - delta);
+        let (mut a, mut b) = (lo + delta, hi);
         let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
         let (mut fc, mut fd) = (self.energy(c), self.energy(d));
         while b - a > tolerance {
@@ -123,11 +164,6 @@ impl<'a> Search<'a> {
                 d = a + g * (b - a);
                 fd = self.energy(d);
             }
-        }
-        if fc <= fd {
-            c
-        } else {
-            d
         }
     }
 

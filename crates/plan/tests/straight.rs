@@ -180,6 +180,9 @@ fn bad_limits_are_named() {
         ("grid.stage_s=nan", "grid.stage_s"),
         ("solver.hessian=\"newton\"", "solver.hessian"),
         ("solver.thrust_unit_n=0", "solver.thrust_unit_n"),
+        ("search.shortest_fraction=1.2", "search.shortest_fraction"),
+        ("search.min_gain=-1", "search.min_gain"),
+        ("search.max_iter=0", "search.max_iter"),
     ] {
         let e = PlanConfig::with_overrides(plan::config::PLAN_TOML, "plan.toml", &[set.into()])
             .expect_err(set)
