@@ -49,7 +49,7 @@ pub struct SearchConfig {
     /// L / v_max, since the corridor lets the vehicle cut the path's corners.
     pub shortest_fraction: f64,
     /// A duration below the budget is looked for only if E 0.5 s inside the budget is lower
-    /// by more than this fraction.
+    /// by more than this fraction (1: never; the plan takes the whole budget).
     pub min_gain: f64,
     /// Iteration limit of the search's warm-started solves (its first, cold one has the
     /// solver's): a duration whose solve stops here counts as infeasible.
@@ -145,8 +145,8 @@ impl PlanConfig {
             );
         }
         let gain = self.search.min_gain;
-        if !(gain.is_finite() && (0.0..1.0).contains(&gain)) {
-            return bad("search.min_gain", format!("must be in [0, 1), got {gain}"));
+        if !(gain.is_finite() && (0.0..=1.0).contains(&gain)) {
+            return bad("search.min_gain", format!("must be in [0, 1], got {gain}"));
         }
         if self.search.max_iter == 0 {
             return bad("search.max_iter", "must be at least 1".into());
