@@ -158,14 +158,15 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
         .min(budget);
 
     let cap = config.inspection.max_ground_speed_mps;
-    let timing = guess::Timing::new(&mission.geometry, cap, budget);
-    let start = |stages: usize| {
+    // The centre line at the capped timing, lasting `duration`, on `stages` stages.
+    let start = |stages: usize, duration: f64| {
+        let timing = guess::Timing::new(&mission.geometry, cap, duration);
         let mut z = guess::kinematic(
             &mission.geometry,
             &model,
             &timing,
             stages,
-            budget,
+            duration,
             config.inspection.thrust_bound_n,
             &mission.current_world,
         );
@@ -178,14 +179,14 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
     let mut fine_solver =
         Solver::new(&fine, settings.clone()).map_err(|e| PlanError::Setup(e.to_string()))?;
     let (best, samples) = if budget - t_min > config.search.time_tolerance_s {
-        // The duration on a coarser grid, from the centre line at the capped timing; the plan
-        // then from the coarse solution at that duration, resampled.
+        // The duration on a coarser grid; the plan then from the coarse solution at that
+        // duration, resampled (from the centre line if that solve did not converge).
         let mut nlp = mission_nlp(config, mission, coarse)?;
         let mut solver =
             Solver::new(&nlp, settings).map_err(|e| PlanError::Setup(e.to_string()))?;
-        let start = start(coarse);
-        solve::set_primal(&mut solver, coarse, |k| start[k].clone());
-        let mut search = search::Search::new(&mut nlp, &mut solver, power, config.search.max_iter);
+        let guess = |t: f64| start(coarse, t);
+        let mut search =
+            search::Search::new(&mut nlp, &mut solver, power, guess, config.search.max_iter);
         let best = search.minimise(
             t_min,
             budget,
@@ -193,16 +194,22 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
             config.search.min_gain,
         );
         let samples = search.samples();
+        let resampled = search.solved(best).is_some_and(|s| s.converged());
         search.restore(best);
         drop(search);
-        let coarse_solver = &solver;
-        solve::set_primal(&mut fine_solver, stages, |k| {
-            solve::resample(coarse_solver, coarse, stages, k)
-        });
+        if resampled {
+            let coarse_solver = &solver;
+            solve::set_primal(&mut fine_solver, stages, |k| {
+                solve::resample(coarse_solver, coarse, stages, k)
+            });
+        } else {
+            let start = start(stages, best);
+            solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
+        }
         (best, samples)
     } else {
-        // No room to choose the duration: the whole budget, from the centre line at the capped timing.
-        let start = start(stages);
+        // No room to choose the duration: the whole budget, from the centre line.
+        let start = start(stages, budget);
         solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
         (budget, Vec::new())
     };

@@ -1,7 +1,8 @@
 //! The mission's duration: E(T), the least energy of a mission of duration T, is unimodal on
 //! [T_min, T_budget] (hovering costs power every second, drag grows faster than linearly with
 //! the speed), so a golden-section search finds its minimiser. Each E(T) is a full solve of
-//! the NLP, warm-started from the solved duration nearest to it. A minimiser at an end of the
+//! the NLP, warm-started from the solved duration nearest to it (from the centre line at T if
+//! that does not converge: a warm start from far away can fail where T is feasible). A minimiser at an end of the
 //! interval is recognised first, from E at the end and a little inside it: the budget's end
 //! first (in still water the longest plan is the cheapest, and two solves say so), then the
 //! short end, whose infeasible durations are cut off by bisection.
@@ -9,7 +10,7 @@
 use ocp::{Iterate, Settings, Solver, Start};
 use uuv::power::PowerModel;
 
-use crate::solve::{solve, Solved};
+use crate::solve::{set_primal, solve, Solved};
 use mpc::inspection::PathNlp;
 
 /// One E(T) of the search.
@@ -24,35 +25,41 @@ pub struct Sample {
 }
 
 /// The solved durations, to warm-start from and to report.
-pub struct Search<'a> {
+pub struct Search<'a, G: Fn(f64) -> Vec<Vec<f64>>> {
     nlp: &'a mut PathNlp,
     solver: &'a mut Solver,
     power: PowerModel,
-    /// The iteration limit of warm-started solves.
+    /// Stage k's z_k of the starting point for a duration T: `guess(T)[k]`.
+    guess: G,
+    /// The iteration limit of every solve but the first.
     warm_max_iter: usize,
     solved: Vec<(f64, Iterate, Solved)>,
 }
 
-impl<'a> Search<'a> {
-    /// A search on `nlp` with `solver`, whose point is the starting point of the first solve
-    /// (with the solver's iteration limit; every later one, warm-started, stops at
-    /// `warm_max_iter`).
+impl<'a, G: Fn(f64) -> Vec<Vec<f64>>> Search<'a, G> {
+    /// A search on `nlp` with `solver`, each duration T solved from the nearest one solved
+    /// or from `guess(T)`; the first solve (from the guess) has the solver's iteration limit,
+    /// every later one `warm_max_iter`.
     pub fn new(
         nlp: &'a mut PathNlp,
         solver: &'a mut Solver,
         power: PowerModel,
+        guess: G,
         warm_max_iter: usize,
     ) -> Self {
         Search {
             nlp,
             solver,
             power,
+            guess,
             warm_max_iter,
             solved: Vec::new(),
         }
     }
 
-    /// E(T): solved once, from the nearest solved duration's point (or the solver's).
+    /// E(T): solved once, warm-started from the nearest solved duration's point; if that
+    /// solve does not converge (or none has yet), from `guess(T)`. Infinite when neither
+    /// converges.
     pub fn energy(&mut self, duration: f64) -> f64 {
         if let Some((_, _, s)) = self
             .solved
@@ -61,20 +68,37 @@ impl<'a> Search<'a> {
         {
             return energy_of(s);
         }
-        let start = match self
+        let nearest = self
             .solved
             .iter()
             .filter(|(_, _, s)| s.converged())
-            .min_by(|a, b| (a.0 - duration).abs().total_cmp(&(b.0 - duration).abs()))
-        {
-            Some((_, point, _)) => {
-                self.solver.iterate_mut().copy_from(point);
-                Start::WarmPrimalDual
+            .min_by(|a, b| (a.0 - duration).abs().total_cmp(&(b.0 - duration).abs()));
+        let warm = nearest.map(|(_, point, _)| point.clone()).map(|point| {
+            self.solver.iterate_mut().copy_from(&point);
+            self.limited_solve(duration, Start::WarmPrimalDual)
+        });
+        let solved = match warm {
+            Some(s) if s.converged() => s,
+            _ => {
+                let start = (self.guess)(duration);
+                set_primal(self.solver, self.nlp.stages(), |k| start[k].clone());
+                if self.solved.is_empty() {
+                    solve(self.nlp, self.solver, duration, Start::Cold, &self.power)
+                } else {
+                    self.limited_solve(duration, Start::Cold)
+                }
             }
-            None => Start::Cold,
         };
+        let e = energy_of(&solved);
+        let point = self.solver.iterate().clone();
+        self.solved.push((duration, point, solved));
+        e
+    }
+
+    /// A solve from the solver's point with the iteration limit of the search's later solves.
+    fn limited_solve(&mut self, duration: f64, start: Start) -> Solved {
         let settings = self.solver.settings().clone();
-        let limited = start != Start::Cold && settings.max_iter > self.warm_max_iter;
+        let limited = settings.max_iter > self.warm_max_iter;
         if limited {
             let warm = Settings {
                 max_iter: self.warm_max_iter,
@@ -90,10 +114,7 @@ impl<'a> Search<'a> {
                 .set_settings(settings)
                 .expect("the solver's own settings are valid");
         }
-        let e = energy_of(&solved);
-        let point = self.solver.iterate().clone();
-        self.solved.push((duration, point, solved));
-        e
+        solved
     }
 
     /// The minimiser of E on [lo, hi] to within `tolerance` s. The budget's end `hi` is kept
