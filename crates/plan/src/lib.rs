@@ -52,7 +52,8 @@ pub struct Mission {
 /// A plan and how it was found.
 #[derive(Clone, Debug)]
 pub struct PlanOutcome {
-    /// The full-resolution solve at the chosen duration.
+    /// The full-resolution solve at the chosen duration (at the budget instead if that one
+    /// did not converge and the budget's did).
     pub solved: Solved,
     /// Stages of the full-resolution plan.
     pub stages: usize,
@@ -213,7 +214,17 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
         solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
         (budget, Vec::new())
     };
-    let solved = solve::solve(&mut fine, &mut fine_solver, best, Start::Cold, &power);
+    let mut solved = solve::solve(&mut fine, &mut fine_solver, best, Start::Cold, &power);
+    if !solved.converged() && best < budget {
+        // The search's duration did not solve at full resolution: the whole budget instead,
+        // from the centre line (the plan a search that never looked below it would give).
+        let start = start(stages, budget);
+        solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
+        let whole = solve::solve(&mut fine, &mut fine_solver, budget, Start::Cold, &power);
+        if whole.converged() {
+            solved = whole;
+        }
+    }
     Ok(PlanOutcome {
         solved,
         stages,
