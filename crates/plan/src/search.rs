@@ -1,11 +1,12 @@
 //! The mission's duration: E(T), the least energy of a mission of duration T, is unimodal on
-//! [T_min, T_budget] (hovering costs power every second, drag grows faster than linearly with
-//! the speed), so a golden-section search finds its minimiser. Each E(T) is a full solve of
-//! the NLP, warm-started from the solved duration nearest to it (from the centre line at T if
-//! that does not converge: a warm start from far away can fail where T is feasible). A minimiser at an end of the
-//! interval is recognised first, from E at the end and a little inside it: the budget's end
-//! first (in still water the longest plan is the cheapest, and two solves say so), then the
-//! short end, whose infeasible durations are cut off by bisection.
+//! [T_min, T_budget] up to the solver's local optima (hovering costs power every second, drag
+//! grows faster than linearly with the speed), so a golden-section search finds its minimiser.
+//! Each E(T) is a full solve of the NLP, warm-started from the solved duration nearest to it
+//! (from the centre line at T if that does not converge: a warm start from far away can fail
+//! where T is feasible). A minimiser at an end of the interval is recognised first, from E at
+//! the end and a little inside it: the budget's end first (in still water the longest plan is
+//! the cheapest, and two solves say so), then the short end, whose infeasible durations are cut
+//! off by bisection.
 
 use ocp::{Iterate, Settings, Solver, Start};
 use uuv::power::PowerModel;
