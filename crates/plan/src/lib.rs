@@ -117,6 +117,9 @@ pub fn mission_nlp(
         mission.current_world,
     );
     nlp.set_thrust_unit(config.solver.thrust_unit_n);
+    // a curvature without kinks in the corridor's rows: with P″ a solve could cycle with σ on
+    // a spline knot (docs/measurements/energy-optimal/bend)
+    nlp.set_row_curvature(mpc::inspection::RowCurvature::Bend);
     Ok(nlp)
 }
 

@@ -9,10 +9,12 @@
 //!   condition of the horizontal distance), and
 //! - (p − P(σ))_h·P̃″_h(σ) ≤ [`MAX_INSIDE`] (its second-order condition with a margin, on a
 //!   level path ½ d²‖(p − P)_h‖²/dσ² = 1 − (p − P)_h·P″_h ≥ 1 − MAX_INSIDE: a strict minimum).
-//!   P̃″ is [`PathGeometry::bend`], P″'s C² interpolation between the knots: with P″ itself,
-//!   whose derivative jumps at every knot, the row's Jacobian jumped there, and the plan's
-//!   solves cycled with σ on a knot (docs/measurements/energy-optimal/bend). The heading
-//!   point's denominator takes it too.
+//!   P̃″ is the plan's [`RowCurvature::Bend`] ([`PathGeometry::bend`], P″'s C² interpolation
+//!   between the knots): with P″ itself, whose derivative jumps at every knot, the row's
+//!   Jacobian jumped there, and the plan's solves cycled with σ on a knot
+//!   (docs/measurements/energy-optimal/bend). The heading point's denominator takes it too.
+//!   EO-PF keeps [`RowCurvature::Spline`], P″ (with the bend its three attempts inside a sharp
+//!   corner all ended in numerical errors, where with P″ the relaxed one solves).
 //!   Without it a vehicle may cut a corner whose radius r is below the corridor's width by
 //!   more than r, where its projection jumps around the corner and σ, which cannot jump, is
 //!   left at a point of zero lag that is no projection.
@@ -80,6 +82,15 @@ impl ProjectionRows {
     }
 }
 
+/// The curvature the corridor's rows hold in their values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RowCurvature {
+    /// The path spline's own P″ (piecewise linear in σ; EO-PF).
+    Spline,
+    /// [`PathGeometry::bend`], C² in σ (the plan).
+    Bend,
+}
+
 /// Where a stage keeps ζ and σ.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct StageIndex {
@@ -98,21 +109,34 @@ pub struct CorridorPoint {
     pub path: PathSample,
     /// p − P(σ).
     pub offset: [f64; 3],
-    /// P̃″ at σ, the C² stand-in for P″ in the rows' values.
+    /// The curvature in the rows' values at σ: P″ (its rate P‴) or the bend.
     pub bend: Bend,
 }
 
 impl CorridorPoint {
-    /// The corridor at the stage vector `z`.
-    pub fn at(geometry: &PathGeometry, idx: StageIndex, z: &[f64]) -> CorridorPoint {
+    /// The corridor at the stage vector `z`, its rows holding `curvature`.
+    pub fn at(
+        geometry: &PathGeometry,
+        idx: StageIndex,
+        z: &[f64],
+        curvature: RowCurvature,
+    ) -> CorridorPoint {
         let sigma = z[idx.sigma];
         let path = geometry.at(sigma);
         let offset = core::array::from_fn(|i| z[idx.zeta + i] - path.position[i]);
+        let bend = match curvature {
+            RowCurvature::Bend => geometry.bend(sigma),
+            RowCurvature::Spline => Bend {
+                value: path.curvature,
+                rate: path.jerk,
+                accel: [0.0; 3],
+            },
+        };
         CorridorPoint {
             sigma,
             path,
             offset,
-            bend: geometry.bend(sigma),
+            bend,
         }
     }
 

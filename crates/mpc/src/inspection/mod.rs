@@ -13,7 +13,7 @@ pub mod plan;
 pub mod progress;
 pub mod regularisation;
 
-pub use corridor::{CorridorPoint, StageIndex};
+pub use corridor::{CorridorPoint, RowCurvature, StageIndex};
 pub use cost::PathCost;
 pub use energy::ThrusterPower;
 pub use limits::InspectionLimits;

@@ -20,7 +20,7 @@
 mod problem;
 mod rows;
 
-use super::corridor::{HeadingPointRule, ProjectionRows};
+use super::corridor::{HeadingPointRule, ProjectionRows, RowCurvature};
 use super::heading::enforced_heading_band;
 pub use super::progress::{Deadline, Guidance};
 pub use super::regularisation::Regularisation;
@@ -100,6 +100,8 @@ pub struct PathNlp {
     /// The thrust variables are f / this (N): 1 for EO-PF, whose horizon reads and writes
     /// thrusts in newtons; the planner's may be larger ([`PathNlp::set_thrust_unit`]).
     thrust_unit: f64,
+    /// The curvature the corridor's rows hold ([`PathNlp::set_row_curvature`]).
+    row_curvature: RowCurvature,
 }
 
 impl PathNlp {
@@ -142,6 +144,7 @@ impl PathNlp {
             deadline: None,
             disturbance_thrust: None,
             thrust_unit: 1.0,
+            row_curvature: RowCurvature::Spline,
             heading_band,
             attitude_bound,
             projection_rows: ProjectionRows::Both,
@@ -279,6 +282,12 @@ impl PathNlp {
     /// newtons). Every thrust read from or written to the solver's point is in this unit.
     pub fn set_thrust_unit(&mut self, unit: f64) {
         self.thrust_unit = unit;
+    }
+
+    /// Which curvature the corridor's rows hold in their values: the path spline's P″ (the
+    /// default, EO-PF's) or the C² bend (the plan's; see [`super::corridor`]).
+    pub fn set_row_curvature(&mut self, curvature: RowCurvature) {
+        self.row_curvature = curvature;
     }
 
     /// The thrusts' unit in the stage vectors (N).

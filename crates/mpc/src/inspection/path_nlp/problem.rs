@@ -151,7 +151,7 @@ impl OcpProblem for PathNlp {
         }
         let mut value = 0.0;
         if k > 0 {
-            let c = CorridorPoint::at(&self.geometry, IDX, &z);
+            let c = CorridorPoint::at(&self.geometry, IDX, &z, self.row_curvature);
             let (v, g_reg, _) = self.weights.eval(&c, c.heading_error(IDX, &z));
             value += self.w() * v;
             if let Some(g) = grad.as_deref_mut() {
@@ -203,7 +203,7 @@ impl OcpProblem for PathNlp {
         let nz = x.len() + u.len();
         let at = |r: usize, c: usize| c * nz + r;
         if k > 0 {
-            let c = CorridorPoint::at(&self.geometry, IDX, &z);
+            let c = CorridorPoint::at(&self.geometry, IDX, &z, self.row_curvature);
             let (_, _, h_reg) = self.weights.eval(&c, c.heading_error(IDX, &z));
             for (a, ca) in REG_COLS.iter().enumerate() {
                 for (b, cb) in REG_COLS.iter().enumerate() {

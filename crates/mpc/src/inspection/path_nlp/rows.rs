@@ -75,7 +75,7 @@ impl PathNlp {
         let z = Self::stage_vector(x, u);
         let nz = x.len() + u.len();
         let rows = g.len();
-        let c = CorridorPoint::at(&self.geometry, IDX, &z);
+        let c = CorridorPoint::at(&self.geometry, IDX, &z, self.row_curvature);
         let mut jac = jac;
         if let Some(j) = jac.as_deref_mut() {
             j[..rows * nz].iter_mut().for_each(|v| *v = 0.0);
@@ -108,7 +108,7 @@ impl PathNlp {
         }
         let z = Self::stage_vector(x, u);
         let nz = x.len() + u.len();
-        CorridorPoint::at(&self.geometry, IDX, &z).add_hessian(
+        CorridorPoint::at(&self.geometry, IDX, &z, self.row_curvature).add_hessian(
             &self.geometry,
             self.heading_rule(),
             IDX,
