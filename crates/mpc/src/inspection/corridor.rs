@@ -144,8 +144,8 @@ impl CorridorPoint {
     /// (p, σ). [`HeadingPointRule::Newton`]: s = σ + ℓ/D̃(D), one Newton step from σ towards
     /// the 3-D projection, with ℓ = (p − P(σ))_z P′_z(σ) the depth part of the lag (the
     /// horizontal part is the lag row's, zero within 1 mm) and D = P′·P′ − (p − P)·P̃″ (the
-    /// lag's −∂/∂σ, with the bend for P″ so that ∇D is continuous), kept from below by
-    /// [`newton_denominator`] (at the V of the slopes the 3-D
+    /// lag's −∂/∂σ; P̃″ the rows' curvature, in the plan the bend, so that ∇D is continuous),
+    /// kept from below by [`newton_denominator`] (at the V of the slopes the 3-D
     /// projection jumps and D < 0; the path's heading is constant there); on a level path s = σ.
     /// [`HeadingPointRule::FirstOrder`]: s = σ + (p − P(σ))·P′(σ) (D̃ = 1), which where a turn
     /// ends a slope (D ≈ 0.7) falls short by a third of the step: 3° of the path's heading at
