@@ -208,13 +208,13 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
             });
         } else {
             let start = start(stages, best);
-            solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
+            solve::set_primal(&mut fine_solver, stages, |k| &start[k]);
         }
         (best, samples)
     } else {
         // No room to choose the duration: the whole budget, from the centre line.
         let start = start(stages, budget);
-        solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
+        solve::set_primal(&mut fine_solver, stages, |k| &start[k]);
         (budget, Vec::new())
     };
     let mut solved = solve::solve(&mut fine, &mut fine_solver, best, Start::Cold, &power);
@@ -222,7 +222,7 @@ pub fn plan(config: &PlanConfig, mission: &Mission) -> Result<PlanOutcome, PlanE
         // The search's duration did not solve at full resolution: the whole budget instead,
         // from the centre line (the plan a search that never looked below it would give).
         let start = start(stages, budget);
-        solve::set_primal(&mut fine_solver, stages, |k| start[k].clone());
+        solve::set_primal(&mut fine_solver, stages, |k| &start[k]);
         let whole = solve::solve(&mut fine, &mut fine_solver, budget, Start::Cold, &power);
         if whole.converged() {
             solved = whole;

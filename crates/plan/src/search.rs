@@ -74,15 +74,18 @@ impl<'a, G: Fn(f64) -> Vec<Vec<f64>>> Search<'a, G> {
             .iter()
             .filter(|(_, _, s)| s.converged())
             .min_by(|a, b| (a.0 - duration).abs().total_cmp(&(b.0 - duration).abs()));
-        let warm = nearest.map(|(_, point, _)| point.clone()).map(|point| {
-            self.solver.iterate_mut().copy_from(&point);
-            self.limited_solve(duration, Start::WarmPrimalDual)
-        });
+        let warm = match nearest {
+            Some((_, point, _)) => {
+                self.solver.iterate_mut().copy_from(point);
+                Some(self.limited_solve(duration, Start::WarmPrimalDual))
+            }
+            None => None,
+        };
         let solved = match warm {
             Some(s) if s.converged() => s,
             _ => {
                 let start = (self.guess)(duration);
-                set_primal(self.solver, self.nlp.stages(), |k| start[k].clone());
+                set_primal(self.solver, self.nlp.stages(), |k| &start[k]);
                 if self.solved.is_empty() {
                     solve(self.nlp, self.solver, duration, Start::Cold, &self.power)
                 } else {

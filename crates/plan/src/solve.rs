@@ -39,14 +39,15 @@ pub fn thrust_to_nlp_unit(z: &mut [f64], unit: f64) {
     }
 }
 
-/// Copy a starting point into the solver: `guess(k)` is stage k's z_k.
-pub fn set_primal(solver: &mut Solver, stages: usize, guess: impl Fn(usize) -> Vec<f64>) {
+/// Copy a starting point into the solver: `guess(k)` is stage k's z_k (owned or borrowed).
+pub fn set_primal<G: AsRef<[f64]>>(solver: &mut Solver, stages: usize, guess: impl Fn(usize) -> G) {
     let layout = solver.layout().clone();
     let z = &mut solver.iterate_mut().z;
     for k in 0..=stages {
         let range = layout.z(k);
         let g = guess(k);
-        z[range.start..range.start + g.len()].copy_from_slice(&g);
+        let g = g.as_ref();
+        z[range.start..range.start + g.len()].copy_from_slice(g);
     }
 }
 
